@@ -1,0 +1,13 @@
+# Warnings and sanitizers for flexarm's own targets only; never propagated to consumers.
+function(flexarm_project_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+    if(FLEXARM_WERROR)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+  if(FLEXARM_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${FLEXARM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${FLEXARM_SANITIZE})
+  endif()
+endfunction()

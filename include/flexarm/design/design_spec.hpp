@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief What the design loop is asked to achieve (sec. 4.1), and the modal fit's options.
+#pragma once
+
+#include <vector>
+
+#include "flexarm/types.hpp"
+
+namespace flexarm {
+
+/// Sample points for the least-squares fit of B (eq. 9): around each modelled eigenvalue
+/// lambda, `points_per_eigenvalue` points on a circle of radius offset * |lambda| (with a floor
+/// for eigenvalues near 0).
+template <class Scalar>
+struct BasicFitOptions {
+  int points_per_eigenvalue = 4;
+  Scalar offset = Scalar(0.05);
+};
+
+template <class Scalar>
+struct BasicDesignSpec {
+  /// Desired poles of the modal model; a complex target stands for its conjugate too.
+  std::vector<Complex<Scalar>> targets;
+  int model_order = 2;           ///< states of the modal model (default: the dominant pair)
+  Scalar tolerance = Scalar(1e-6);  ///< |true - target| for every dominant pole (the paper's 6 decimals)
+  int max_iterations = 20;
+  int check_modes = 8;           ///< closed-loop eigenvalues examined after convergence
+  Scalar light_damping = Scalar(0.02);  ///< damping ratio below which a mode is flagged
+  BasicFitOptions<Scalar> fit{};
+};
+
+using FitOptions = BasicFitOptions<double>;
+using DesignSpec = BasicDesignSpec<double>;
+
+}  // namespace flexarm

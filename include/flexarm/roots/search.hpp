@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief The first N eigenvalues of a chain: seeded Muller with deflation, certified by a count.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "flexarm/chain/characteristic.hpp"
+#include "flexarm/roots/argument_principle.hpp"
+#include "flexarm/roots/muller.hpp"
+
+namespace flexarm {
+
+template <class Scalar>
+struct Root {
+  Complex<Scalar> value;
+  /// Dimensionless residual of the characteristic function at the root (CharacteristicValue::relative).
+  Scalar residual = 0;
+  int iterations = 0;
+};
+
+template <class Scalar>
+struct RootSet {
+  std::vector<Root<Scalar>> roots;  ///< ordered by |s|, then by imaginary part (conjugates adjacent)
+  Status status = Status::failed;
+  /// Roots found and roots counted (argument principle) in |s| < radius; certified when equal.
+  int found_in_disc = 0;
+  int counted_in_disc = -1;
+  Scalar radius = 0;
+  bool certified = false;
+  int evaluations = 0;
+  std::string message;
+};
+
+template <class Scalar>
+struct RootSearchOptions {
+  int count = 10;  ///< N: the roots of smallest magnitude; a conjugate pair cut by N is completed
+  MullerOptions<Scalar> muller{};
+  int max_rounds = 6;  ///< rounds of seeding (each round widens or densifies the seeds)
+  /// Roots within this relative distance are one root (two Muller runs that met the same root).
+  Scalar duplicate_tolerance = Scalar(1e-9);
+  /// A root whose imaginary part is below this times |s| is taken as real (the characteristic
+  /// function of a real chain is real on the real axis, so such a root is real to rounding).
+  Scalar real_tolerance = Scalar(1e-10);
+};
+
+namespace detail {
+
+/// Sum over beams of L (mu/EI)^(1/4): beta_total = G sqrt(omega) on the imaginary axis, and beam
+/// eigenvalues come about once per pi of beta_total, so omega(phi) = (pi phi / G)^2 spaces seeds
+/// by mode count phi.
+template <class Scalar>
+Scalar beta_growth(const BasicChain<Scalar>& chain) {
+  using std::pow;
+  Scalar g = 0;
+  for (const auto& e : chain.elements())
+    if (const auto* b = std::get_if<BasicBeam<Scalar>>(&e)) g += b->length * pow(b->mu / b->EI, Scalar(0.25));
+  return g;
+}
+
+}  // namespace detail
+
+/// The first N eigenvalues (roots of det P_h(s), eq. 8) of a chain by magnitude.
+///
+/// Method: Muller runs seeded along the imaginary axis (where lightly damped modes lie), along the
+/// real axis (overdamped and unstable real roots) and, if the count demands, on a polar grid of
+/// the upper half plane; each run deflates the nearby roots already found so that it cannot return
+/// to them. Roots of real chains come in conjugate pairs, so only Im s >= 0 is searched. Roots at
+/// s = 0 are counted by the argument principle in a tiny disc and divided out exactly. The result
+/// is certified when the argument principle counts as many roots in |s| < R as were found, with R
+/// between the N-th root and the next.
+template <class Scalar>
+RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSearchOptions<Scalar>& options = {}) {
+  using std::abs;
+  using std::log;
+  using std::pow;
+  using C = Complex<Scalar>;
+  FLEXARM_CHECK(options.count >= 1, "count", "must be at least 1");
+  const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
+  RootSet<Scalar> out;
+  auto raw = [&](const C& s) {
+    ++out.evaluations;
+    return characteristic(chain, s).value;
+  };
+
+  const Scalar g = detail::beta_growth(chain);
+  // omega at mode count phi; chains without beams get a unit scale and log-spaced seeds
+  auto omega_at = [&](Scalar phi) { return g > 0 ? pow(pi * phi / g, Scalar(2)) : pow(Scalar(10), phi - Scalar(3)); };
+  const Scalar omega1 = omega_at(Scalar(0.5));
+
+  // roots at the origin: exact zero of D(0), multiplicity from a count in a tiny disc
+  int zero_multiplicity = 0;
+  {
+    const auto d0 = characteristic(chain, C(0));
+    if (d0.value.mantissa == C(0) || d0.relative < Scalar(64) * NumericTraits<Scalar>::epsilon()) {
+      const auto c = count_roots_in_disc<Scalar>(raw, C(0), omega1 * Scalar(1e-7), true);
+      zero_multiplicity = c.reliable ? c.count : 0;
+    }
+  }
+  std::vector<C> found;  // upper half plane and real axis, excluding the origin
+  auto deflated = [&](const C& s, const std::vector<C>& nearby) {
+    ScaledComplex<Scalar> v = raw(s);
+    C factor(1);
+    Scalar log_factor = 0;
+    auto divide = [&](const C& d) {
+      factor /= d;
+      const Scalar m = abs(factor);
+      if (m > Scalar(1e100) || m < Scalar(1e-100)) {
+        log_factor += log(m);
+        factor /= m;
+      }
+    };
+    for (int k = 0; k < zero_multiplicity; ++k) divide(s);
+    for (const C& r : nearby) {
+      divide(s - r);
+      if (abs(r.imag()) > 0) divide(s - std::conj(r));
+    }
+    v.mantissa *= factor;
+    v.log_scale += log_factor;
+    return v;
+  };
+  auto is_new = [&](const C& r) {
+    for (const C& q : found)
+      if (abs(r - q) <= options.duplicate_tolerance * std::max(abs(r), omega1 * Scalar(1e-12))) return false;
+    return true;
+  };
+  auto run_from = [&](const C& seed, const C& direction, Scalar h) {
+    // deflate by the found roots nearest to the seed (far ones barely change f locally)
+    std::vector<C> nearby = found;
+    std::sort(nearby.begin(), nearby.end(), [&](const C& a, const C& b) { return abs(a - seed) < abs(b - seed); });
+    if (nearby.size() > 16) nearby.resize(16);
+    auto f = [&](const C& s) { return deflated(s, nearby); };
+    auto r = muller<Scalar>(f, seed - h * direction, seed + h * direction, seed, options.muller);
+    if (r.status != Status::converged) return;
+    C root = r.root;
+    // a genuine root: |f| there is far below |f| a little way off (rules out Muller stopping on
+    // rounding noise where f is flat, e.g. seeds very close to a non-root origin)
+    {
+      const Scalar probe = Scalar(1e-4) * std::max(abs(root), omega1 * Scalar(1e-9));
+      const auto v0 = f(root), vp = f(root + probe), vm = f(root - probe);
+      auto rel = [&](const ScaledComplex<Scalar>& v) { return abs(v.mantissa) * std::exp(v.log_scale - vp.log_scale); };
+      if (!(rel(v0) <= Scalar(1e-5) * std::max(rel(vp), rel(vm)))) return;
+    }
+    if (root.imag() < 0) root = std::conj(root);
+    if (abs(root.imag()) <= options.real_tolerance * abs(root)) root = C(root.real(), 0);
+    if (abs(root) <= omega1 * Scalar(1e-12) && zero_multiplicity > 0) return;
+    if (is_new(root)) found.push_back(root);
+  };
+
+  Scalar phi_max = Scalar(options.count) / 2 + Scalar(3);
+  int seeded_to = 0;  // seeds j/2 for j <= seeded_to have been run
+  bool grid_done = false;
+  for (int round = 0; round < options.max_rounds; ++round) {
+    const int j_max = static_cast<int>(std::ceil(static_cast<double>(2 * phi_max)));
+    if (seeded_to == 0) {
+      for (int k = 8; k >= 1; --k) {  // near the origin: soft joints and nearly rigid modes
+        const Scalar w = omega1 * pow(Scalar(10), Scalar(-k));
+        run_from(C(0, w), C(0, 1), w / 4);
+        run_from(C(-w, 0), C(1, 0), w / 4);
+      }
+    }
+    for (int j = seeded_to + 1; j <= j_max; ++j) {
+      const Scalar w = omega_at(Scalar(j) / 2);
+      const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
+      run_from(C(0, w), C(0, 1), spacing / 4);
+    }
+    // real roots (overdamped or unstable) are few: log-spaced seeds, four per decade
+    for (Scalar w = std::max(omega1, omega_at(Scalar(seeded_to) / 2)); w <= omega_at(Scalar(j_max) / 2);
+         w *= Scalar(1.7782794100389228)) {
+      run_from(C(-w, 0), C(1, 0), w / 8);
+      run_from(C(w, 0), C(1, 0), w / 8);
+    }
+    seeded_to = std::max(seeded_to, j_max);
+
+    // order: magnitude, then imaginary part
+    std::vector<C> all;
+    for (int k = 0; k < zero_multiplicity; ++k) all.push_back(C(0));
+    for (const C& r : found) {
+      all.push_back(r);
+      if (r.imag() != 0) all.push_back(std::conj(r));
+    }
+    std::sort(all.begin(), all.end(), [](const C& a, const C& b) {
+      return abs(a) != abs(b) ? abs(a) < abs(b) : a.imag() < b.imag();
+    });
+    if (static_cast<int>(all.size()) <= options.count) {
+      phi_max *= Scalar(1.5);
+      continue;
+    }
+    // complete a conjugate pair cut by N, then put the contour halfway to the next magnitude
+    std::size_t n = static_cast<std::size_t>(options.count);
+    const Scalar tie = Scalar(1e-9);
+    while (n < all.size() && abs(abs(all[n]) - abs(all[n - 1])) <= tie * abs(all[n])) ++n;
+    if (n >= all.size()) {
+      phi_max *= Scalar(1.5);
+      continue;
+    }
+    const Scalar radius = (abs(all[n - 1]) + abs(all[n])) / 2;
+    RootCountOptions<Scalar> count_options;
+    // the phase winds once per root inside and about once per pi of beta_total along the arc
+    count_options.initial_samples = 32 + 8 * static_cast<int>(n) + static_cast<int>(8 * g * std::sqrt(static_cast<double>(radius)));
+    const auto counted = count_roots_in_disc<Scalar>(raw, C(0), radius, true, count_options);
+    out.radius = radius;
+    out.found_in_disc = static_cast<int>(n);
+    out.counted_in_disc = counted.reliable ? counted.count : -1;
+    if (counted.reliable && counted.count == static_cast<int>(n)) {
+      out.certified = true;
+      out.status = Status::converged;
+      out.roots.clear();
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto cv = characteristic(chain, all[k]);
+        out.roots.push_back({all[k], cv.relative, 0});
+      }
+      out.message = "certified: " + std::to_string(n) + " roots found and counted in |s| < " + std::to_string(static_cast<double>(radius));
+      return out;
+    }
+    // missed roots (or an unresolved contour): densify with a polar grid of the half disc
+    if (!grid_done) {
+      for (int j = 1; j <= seeded_to; ++j) {
+        const Scalar w = omega_at(Scalar(j) / 2);
+        const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
+        for (int a = 1; a <= 7; ++a) {
+          const Scalar angle = pi * Scalar(a) / Scalar(8);
+          run_from(w * C(std::cos(angle), std::sin(angle)), C(0, 1), spacing / 4);
+        }
+      }
+      grid_done = true;
+    } else {
+      phi_max *= Scalar(1.25);
+    }
+  }
+  // not certified: report what was found, ordered, with the shortfall
+  std::vector<C> all;
+  for (int k = 0; k < zero_multiplicity; ++k) all.push_back(C(0));
+  for (const C& r : found) {
+    all.push_back(r);
+    if (r.imag() != 0) all.push_back(std::conj(r));
+  }
+  std::sort(all.begin(), all.end(), [](const C& a, const C& b) {
+    return abs(a) != abs(b) ? abs(a) < abs(b) : a.imag() < b.imag();
+  });
+  if (static_cast<int>(all.size()) > options.count) all.resize(static_cast<std::size_t>(options.count));
+  for (const C& r : all) out.roots.push_back({r, characteristic(chain, r).relative, 0});
+  out.status = Status::max_iterations;
+  out.message = "not certified after " + std::to_string(options.max_rounds) + " seeding rounds: found " +
+                std::to_string(out.found_in_disc) + " roots in |s| < " + std::to_string(static_cast<double>(out.radius)) +
+                ", the argument principle counts " + std::to_string(out.counted_in_disc);
+  return out;
+}
+
+}  // namespace flexarm

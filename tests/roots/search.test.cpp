@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "flexarm/roots/search.hpp"
+
+using namespace flexarm;
+
+namespace {
+// Root of the cantilever frequency equation 1 + cosh b cos b = 0, written as cos b + 1/cosh b = 0,
+// which has no cancellation; Newton in long double from the asymptotic (n - 1/2) pi.
+long double cantilever_beta(int n) {
+  long double b = (n - 0.5L) * 3.14159265358979323846264338327950288L;
+  for (int it = 0; it < 50; ++it) {
+    const long double f = std::cos(b) + 1.0L / std::cosh(b);
+    const long double df = -std::sin(b) - std::tanh(b) / std::cosh(b);
+    b -= f / df;
+  }
+  return b;
+}
+}  // namespace
+
+TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e-10", "[roots][search]") {
+  const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
+  RootSearchOptions<double> options;
+  options.count = 200;  // 100 conjugate pairs
+  const auto roots = find_eigenvalues(beam, options);
+  REQUIRE(roots.certified);
+  REQUIRE(roots.roots.size() == 200);
+  double worst = 0;
+  for (int n = 1; n <= 100; ++n) {
+    const auto& r = roots.roots[static_cast<std::size_t>(2 * n - 1)].value;  // the +i member
+    const double expected = static_cast<double>(cantilever_beta(n) * cantilever_beta(n));
+    CHECK(std::abs(r.real()) <= 1e-10 * expected);
+    worst = std::max(worst, std::abs(r.imag() - expected) / expected);
+  }
+  INFO("worst relative error " << worst);
+  // 1e-10: the goal; the compound formulation reaches ~1e-14 (rounding of beta^2 ~ 1e5)
+  CHECK(worst <= 1e-10);
+}
