@@ -72,8 +72,13 @@ Scalar beta_growth(const BasicChain<Scalar>& chain) {
 /// s = 0 are counted by the argument principle in a tiny disc and divided out exactly. The result
 /// is certified when the argument principle counts as many roots in |s| < R as were found, with R
 /// between the N-th root and the next.
-template <class Scalar>
-RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSearchOptions<Scalar>& options = {}) {
+///
+/// find_eigenvalues_of runs the same search on another formulation of the characteristic
+/// function f: Complex -> ScaledComplex (the benchmark uses it for the plain product); the
+/// chain supplies the frequency scale of the seeds and the reported residuals.
+template <class Scalar, class F>
+RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& characteristic_function,
+                                    const RootSearchOptions<Scalar>& options = {}) {
   using std::abs;
   using std::log;
   using std::pow;
@@ -83,7 +88,7 @@ RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSear
   RootSet<Scalar> out;
   auto raw = [&](const C& s) {
     ++out.evaluations;
-    return characteristic(chain, s).value;
+    return characteristic_function(s);
   };
 
   const Scalar g = detail::beta_growth(chain);
@@ -95,7 +100,8 @@ RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSear
   int zero_multiplicity = 0;
   {
     const auto d0 = characteristic(chain, C(0));
-    if (d0.value.mantissa == C(0) || d0.relative < Scalar(64) * NumericTraits<Scalar>::epsilon()) {
+    if (d0.value.mantissa == C(0) || d0.relative < Scalar(64) * NumericTraits<Scalar>::epsilon() ||
+        characteristic_function(C(0)).mantissa == C(0)) {
       const auto c = count_roots_in_disc<Scalar>(raw, C(0), omega1 * Scalar(1e-7), true);
       zero_multiplicity = c.reliable ? c.count : 0;
     }
@@ -248,6 +254,12 @@ RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSear
                 std::to_string(out.found_in_disc) + " roots in |s| < " + std::to_string(static_cast<double>(out.radius)) +
                 ", the argument principle counts " + std::to_string(out.counted_in_disc);
   return out;
+}
+
+template <class Scalar>
+RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSearchOptions<Scalar>& options = {}) {
+  return find_eigenvalues_of(
+      chain, [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).value; }, options);
 }
 
 }  // namespace flexarm
