@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief The chain as one boundary-value problem over the states at every station (block form).
+///
+/// Why: mode shapes (sec. 3.3.3) and forced responses (sec. 3.3.4) need the states themselves,
+/// not only det P_h. Solving for them through the product P(s) inherits its cancellation; here
+/// every beam is cut into pieces with |beta| <= 1.5 and the unknowns are the states at all cuts,
+/// so no matrix entry exceeds cosh(1.5) and partial-pivoting LU is stable (multiple shooting).
+/// Rotary joints keep their angle theta as an unknown with the equation k_eff theta - M = tau,
+/// so a zero or tiny stiffness is harmless (no 1/k anywhere).
+#pragma once
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "flexarm/chain/chain.hpp"
+#include "flexarm/response/ports.hpp"
+#include "flexarm/types.hpp"
+
+namespace flexarm::detail {
+
+/// A point of the chain where the state is wanted (sensor) or a load acts (point force):
+/// element index and distance from its left end.
+template <class Scalar>
+struct ChainPoint {
+  std::size_t element;
+  Scalar position;
+};
+
+template <class Scalar>
+class BlockSystem {
+ public:
+  using C = Complex<Scalar>;
+  using Matrix = Eigen::Matrix<C, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<C, Eigen::Dynamic, 1>;
+
+  struct Piece {
+    enum Kind { transfer, joint, load } kind;
+    std::size_t element;
+    TransferMatrix<Scalar> t;  // for transfer pieces
+    C k_eff;                   // for joints
+    int joint_unknown = -1;    // index of theta in the unknown vector
+  };
+  struct Node {
+    std::size_t element;  ///< the element this node is the left end of (or chain.size() at the right end)
+    Scalar position;      ///< within the element that precedes/contains it
+    Scalar z;             ///< arc length from the left end of the chain
+    bool station;         ///< an element boundary
+  };
+
+  /// The mesh at s: beams cut into pieces with |beta| <= segment_beta_limit and at every point
+  /// in `points`; a point force piece (identity with a shear jump) at every point in `loads`.
+  BlockSystem(const BasicChain<Scalar>& chain, const C& s, const std::vector<ChainPoint<Scalar>>& points = {},
+              const std::vector<ChainPoint<Scalar>>& loads = {})
+      : chain_(&chain), s_(s) {
+    using std::abs;
+    using std::ceil;
+    Scalar z = 0;
+    nodes_.push_back({0, 0, 0, true});
+    for (std::size_t e = 0; e < chain.size(); ++e) {
+      const auto& el = chain.element(e);
+      const Scalar length = element_length(el);
+      // cut positions inside this element
+      std::vector<Scalar> cuts;
+      for (const auto& p : points)
+        if (p.element == e) cuts.push_back(p.position);
+      for (const auto& p : loads)
+        if (p.element == e) cuts.push_back(p.position);
+      if (const auto* b = std::get_if<BasicBeam<Scalar>>(&el)) {
+        const Scalar n = std::max(Scalar(1), ceil(abs(b->beta(s)) / NumericTraits<Scalar>::segment_beta_limit()));
+        for (int k = 1; k < static_cast<int>(n); ++k) cuts.push_back(length * Scalar(k) / n);
+      }
+      if (const auto* rb = std::get_if<BasicRigidBody<Scalar>>(&el)) cuts.push_back(rb->center_offset);
+      cuts.push_back(0);
+      cuts.push_back(length);
+      std::sort(cuts.begin(), cuts.end());
+      cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+      for (std::size_t c = 0; c < cuts.size(); ++c) {
+        const Scalar x0 = cuts[c];
+        // point loads at x0 act before the span that starts there
+        for (std::size_t l = 0; l < loads.size(); ++l)
+          if (loads[l].element == e && loads[l].position == x0) {
+            load_piece_.push_back(static_cast<int>(pieces_.size()));
+            pieces_.push_back({Piece::load, e, TransferMatrix<Scalar>::Identity(), C(0), -1});
+            nodes_.push_back({e, x0, z + x0, false});
+          }
+        if (c + 1 == cuts.size()) break;
+        const Scalar x1 = cuts[c + 1];
+        pieces_.push_back({Piece::transfer, e, span_matrix(el, x0, x1), C(0), -1});
+        nodes_.push_back({e, x1, z + x1, false});
+      }
+      if (const auto* j = std::get_if<BasicRotaryJoint<Scalar>>(&el)) {
+        Piece p{Piece::joint, e, TransferMatrix<Scalar>::Identity(), j->effective_stiffness(s), joint_count_++};
+        pieces_.push_back(p);
+        nodes_.push_back({e, 0, z, false});
+      } else if (length == Scalar(0) && !std::holds_alternative<BasicBeam<Scalar>>(el)) {
+        pieces_.push_back({Piece::transfer, e, transfer_matrix(el, s), C(0), -1});
+        nodes_.push_back({e, 0, z, false});
+      }
+      z += length;
+      nodes_.back().station = true;
+    }
+    const int n_state = 4 * static_cast<int>(nodes_.size());
+    size_ = n_state + joint_count_;
+    for (auto& p : pieces_)
+      if (p.kind == Piece::joint) p.joint_unknown = n_state + p.joint_unknown;
+  }
+
+  int size() const { return size_; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<Piece>& pieces() const { return pieces_; }
+  const C& s() const { return s_; }
+
+  /// The square system matrix A(s): left BC (2 rows), 4 rows per piece (+1 per joint), right BC.
+  Matrix matrix() const {
+    Matrix a = Matrix::Zero(size_, size_);
+    int row = 0;
+    for (int c : constrained_states(chain_->left())) a(row++, c) = C(1);
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      const int left = 4 * static_cast<int>(p), right = left + 4;
+      const Piece& pc = pieces_[p];
+      for (int i = 0; i < 4; ++i) {
+        a(row + i, right + i) = C(1);
+        if (pc.kind == Piece::transfer) {
+          for (int k = 0; k < 4; ++k) a(row + i, left + k) = -pc.t(i, k);
+        } else {
+          a(row + i, left + i) = C(-1);
+        }
+      }
+      if (pc.kind == Piece::joint) {
+        a(row + kPsi, pc.joint_unknown) = C(-1);  // psi_right = psi_left + theta
+        row += 4;
+        a(row, pc.joint_unknown) = pc.k_eff;  // k_eff theta - M = tau
+        a(row, left + kMoment) = C(-1);
+        row += 1;
+      } else {
+        row += 4;
+      }
+    }
+    const int last = 4 * static_cast<int>(pieces_.size());
+    for (int c : constrained_states(chain_->right())) a(row++, last + c) = C(1);
+    return a;
+  }
+
+  /// Right-hand side for a unit input of actuator a.
+  Vector input(const BasicActuator<Scalar>& a) const {
+    Vector b = Vector::Zero(size_);
+    int row = 2;
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      const Piece& pc = pieces_[p];
+      if (a.kind == ActuatorKind::joint_torque && pc.kind == Piece::joint && pc.element == a.element)
+        b(row + 4) = C(1);
+      if (a.kind == ActuatorKind::point_force && pc.kind == Piece::load && pc.element == a.element &&
+          nodes_[p + 1].position == a.position)
+        b(row + kShear) = C(-1);  // V_right = V_left - F
+      row += pc.kind == Piece::joint ? 5 : 4;
+    }
+    return b;
+  }
+
+  /// Index of the node at (element, position): the last node there (after any point load).
+  int node_at(std::size_t element, Scalar position) const {
+    int found = -1;
+    for (std::size_t n = 0; n < nodes_.size(); ++n)
+      if (nodes_[n].element == element && nodes_[n].position == position) found = static_cast<int>(n);
+    if (found < 0 && position == Scalar(0)) {  // the left end of an element is the previous node
+      for (std::size_t n = 0; n < nodes_.size(); ++n)
+        if (n + 1 < nodes_.size() && pieces_[n].element == element) return static_cast<int>(n);
+    }
+    return found;
+  }
+
+  /// Index of joint element's theta in the unknowns.
+  int joint_unknown(std::size_t element) const {
+    for (const auto& p : pieces_)
+      if (p.kind == Piece::joint && p.element == element) return p.joint_unknown;
+    return -1;
+  }
+
+  /// The output of sensor `sensor` from a solution x.
+  C output(const BasicSensor<Scalar>& sensor, const Vector& x) const {
+    switch (sensor.kind) {
+      case SensorKind::joint_angle: return x(joint_unknown(sensor.element));
+      case SensorKind::joint_rate: return s_ * x(joint_unknown(sensor.element));
+      case SensorKind::deflection: return -x(4 * node_at(sensor.element, sensor.position) + kMinusW);
+      case SensorKind::slope: return x(4 * node_at(sensor.element, sensor.position) + kPsi);
+    }
+    return C(0);
+  }
+
+  /// T of the part [x0, x1] of an element (x1 > x0).
+  TransferMatrix<Scalar> span_matrix(const BasicElement<Scalar>& el, Scalar x0, Scalar x1) const {
+    if (const auto* b = std::get_if<BasicBeam<Scalar>>(&el)) return b->piece_transfer_matrix(s_, x1 - x0);
+    if (std::holds_alternative<BasicRigidLink<Scalar>>(el)) return BasicRigidLink<Scalar>::matrix(x1 - x0);
+    if (const auto* rb = std::get_if<BasicRigidBody<Scalar>>(&el)) {
+      // the centre of mass is a cut, so each span is a link; the mass acts at the cut
+      const TransferMatrix<Scalar> mass = BasicPointMass<Scalar>{rb->mass, rb->inertia}.transfer_matrix(s_);
+      TransferMatrix<Scalar> t = BasicRigidLink<Scalar>::matrix(x1 - x0);
+      if (x0 == rb->center_offset) t = t * mass;
+      else if (x1 == rb->center_offset && x1 == rb->length) t = mass * t;
+      return t;
+    }
+    return TransferMatrix<Scalar>::Identity();
+  }
+
+ private:
+  const BasicChain<Scalar>* chain_;
+  C s_;
+  std::vector<Piece> pieces_;
+  std::vector<Node> nodes_;
+  std::vector<int> load_piece_;
+  int joint_count_ = 0;
+  int size_ = 0;
+};
+
+}  // namespace flexarm::detail
