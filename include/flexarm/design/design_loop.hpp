@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -104,9 +105,11 @@ std::vector<Complex<Scalar>> track(const std::vector<Root<Scalar>>& roots, const
 ///  5. stop when every true pole is within `tolerance` of its target (converged), when the
 ///     error has grown for three iterations in a row (diverged), or at max_iterations.
 /// Afterwards the first `check_modes` closed-loop eigenvalues are examined (sec. 4.3.3).
+/// `on_iteration`, if given, is called with each iteration as it completes (progress output).
 template <class Scalar>
 DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<BasicSensor<Scalar>>& sensors,
-                            const std::vector<BasicActuator<Scalar>>& actuators, const BasicDesignSpec<Scalar>& spec) {
+                            const std::vector<BasicActuator<Scalar>>& actuators, const BasicDesignSpec<Scalar>& spec,
+                            const std::function<void(const DesignIteration<Scalar>&)>& on_iteration = {}) {
   using std::abs;
   using C = Complex<Scalar>;
   DesignResult<Scalar> result;
@@ -158,6 +161,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
   it0.velocity_gain = kv;
   it0.error = error_of(detail::track(true_roots.roots, result.targets));
   result.iterations.push_back(it0);
+  if (on_iteration) on_iteration(it0);
 
   std::vector<C> dominant = it0.true_poles;
   int growing = 0;
@@ -214,6 +218,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
     it.error = error_of(dominant);
     const Scalar previous_error = result.iterations.back().error;
     result.iterations.push_back(it);
+    if (on_iteration) on_iteration(it);
     if (it.error <= spec.tolerance) {
       result.status = Status::converged;
       result.message = "the true dominant poles meet the targets within " + std::to_string(static_cast<double>(spec.tolerance)) +

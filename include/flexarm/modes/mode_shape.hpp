@@ -67,20 +67,21 @@ void normalize_mode(const BlockSystem<Scalar>& sys, Eigen::Matrix<Complex<Scalar
   using std::abs;
   const auto& nodes = sys.nodes();
   for (int component : {static_cast<int>(kMinusW), static_cast<int>(kPsi)}) {
-    Scalar state_scale = 0, best = -1;
-    Complex<Scalar> pivot(1);
+    Scalar state_scale = 0, best = 0;
     for (std::size_t n = 0; n < nodes.size(); ++n) {
-      const Complex<Scalar> v = x(4 * static_cast<int>(n) + component);
-      state_scale = std::max(state_scale, abs(v));
-      if (nodes[n].station && abs(v) > best) {
-        best = abs(v);
-        pivot = component == kMinusW ? -v : v;  // w = -(-w)
-      }
+      const Scalar v = abs(x(4 * static_cast<int>(n) + component));
+      state_scale = std::max(state_scale, v);
+      if (nodes[n].station) best = std::max(best, v);
     }
     // deflection unless it vanishes at every station (to rounding)
-    if (best > Scalar(1e-8) * state_scale) {
-      x /= pivot;
-      return;
+    if (!(best > Scalar(1e-8) * state_scale)) continue;
+    // ties (symmetric modes) go to the leftmost station, so the sign is reproducible
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      const Complex<Scalar> v = x(4 * static_cast<int>(n) + component);
+      if (nodes[n].station && abs(v) >= best * (Scalar(1) - Scalar(1e-6))) {
+        x /= component == kMinusW ? -v : v;  // w = -(-w)
+        return;
+      }
     }
   }
 }

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief `flexarm_design design`: the model-update design loop of sec. 4 on a spec.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "flexarm/design/design_loop.hpp"
+#include "flexarm/io/design_report.hpp"
+#include "flexarm/io/spec.hpp"
+
+namespace flexarm::cli {
+
+namespace {
+std::string pole_text(const complex& z) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6f%+.6fj", z.real(), z.imag());
+  return buffer;
+}
+}  // namespace
+
+int run_design(const std::vector<std::string>& args) {
+  const std::vector<OptionSpec> options = {
+      {"max-iterations", 0, "N", "iteration limit (default: design.max_iterations)"},
+      {"tolerance", 0, "X", "|true pole - target| to meet (default: design.tolerance)"},
+  };
+  const Arguments a = parse_arguments("design", args, options);
+  if (a.help()) {
+    std::cout << usage("design", "SPEC.json [options]",
+                       "Runs the design loop of Book & Majette sec. 4: modal model of the dominant poles\n"
+                       "(Lambda, C from mode shapes, B by SVD fit to the exact G(s)), pole placement, gains\n"
+                       "folded into the actuated joint, true poles recomputed from det P_h(s) = 0, repeated\n"
+                       "until the true dominant poles meet the targets. Writes a JSON report; one progress\n"
+                       "line per iteration on stderr. Exit status 0 when the specification is met, 1 when\n"
+                       "it is not (the report is still written), 2 for bad input.",
+                       options);
+    return exit_success;
+  }
+  const ArmSpec spec = load_spec(a.spec_path());
+  FLEXARM_CHECK(spec.design.has_value(), "/design", "the spec has no design section");
+  DesignSpec d = *spec.design;
+  d.max_iterations = a.integer("max-iterations", d.max_iterations, 1, 1000);
+  d.tolerance = a.number("tolerance", d.tolerance);
+  FLEXARM_CHECK(d.tolerance > 0, "--tolerance", "must be positive");
+
+  const auto result = design(spec.chain, spec.sensors, spec.actuators, d, [&](const DesignIteration<double>& it) {
+    std::ostringstream line;
+    line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back())
+         << ", kp " << it.position_gain << ", kv " << it.velocity_gain << ", error " << it.error;
+    if (it.index > 0) line << ", fit residual " << it.fit_residual;
+    note(a, line.str());
+  });
+
+  nlohmann::ordered_json report = nlohmann::ordered_json::object();
+  report["flexarm_version"] = version();
+  report["command"] = "design";
+  design_report(report, result, spec.name, d);
+  write_output(a.output(), to_text(report));
+  note(a, spec.name + ": " + to_string(result.status) + ": " + result.message);
+  for (const auto& w : result.warnings) note(a, spec.name + ": warning: " + w);
+  return result.status == Status::converged ? exit_success : exit_not_met;
+}
+
+}  // namespace flexarm::cli

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief JSON report of a design run.
+#include "flexarm/io/design_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "flexarm/io/report.hpp"
+
+namespace flexarm {
+
+namespace {
+nlohmann::ordered_json complex_list(const std::vector<complex>& zs) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& z : zs) {
+    nlohmann::ordered_json c;
+    complex_to_json(c, z);
+    a.push_back(c);
+  }
+  return a;
+}
+}  // namespace
+
+void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result, const std::string& name,
+                   const DesignSpec& spec) {
+  j["name"] = name;
+  j["status"] = to_string(result.status);
+  j["specification_met"] = result.status == Status::converged;
+  j["message"] = result.message;
+  j["joint"] = result.joint;
+  j["targets"] = complex_list(result.targets);
+  j["tolerance"] = spec.tolerance;
+  j["model_order"] = spec.model_order;
+  j["fit"] = {{"points_per_eigenvalue", spec.fit.points_per_eigenvalue}, {"offset", spec.fit.offset}};
+  nlohmann::ordered_json iterations = nlohmann::ordered_json::array();
+  for (const auto& it : result.iterations) {
+    nlohmann::ordered_json e;
+    e["index"] = it.index;
+    e["dominant_poles"] = complex_list(it.true_poles);
+    e["error"] = it.error;
+    e["model_poles"] = complex_list(it.model_poles);
+    e["placed_poles"] = complex_list(it.placed_poles);
+    e["position_gain"] = it.position_gain;
+    e["velocity_gain"] = it.velocity_gain;
+    e["fit_residual"] = it.fit_residual;
+    e["condition"] = it.condition;
+    iterations.push_back(e);
+  }
+  j["iterations"] = iterations;
+  j["gains"] = {{"position_gain", result.position_gain}, {"velocity_gain", result.velocity_gain}};
+  nlohmann::ordered_json modes = nlohmann::ordered_json::array();
+  for (const auto& m : result.higher_modes) {
+    nlohmann::ordered_json e;
+    eigenvalue_to_json(e, m.eigenvalue, 0.0);
+    e.erase("residual");
+    e["lightly_damped"] = m.lightly_damped;
+    e["unstable"] = m.unstable;
+    e["placed"] = m.placed;
+    modes.push_back(e);
+  }
+  j["higher_modes"] = modes;
+  j["dominant_placed"] = result.dominant_placed;
+  j["warnings"] = result.warnings;
+}
+
+}  // namespace flexarm
