@@ -59,6 +59,9 @@ void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result
     modes.push_back(e);
   }
   j["higher_modes"] = modes;
+  j["higher_modes_certificate"] = {{"found", result.higher_modes_found},
+                                   {"counted", result.higher_modes_counted},
+                                   {"certified", result.higher_modes_certified}};
   j["dominant_placed"] = result.dominant_placed;
   j["warnings"] = result.warnings;
 }

@@ -51,6 +51,9 @@ struct DesignResult {
   std::size_t joint = 0;                            ///< the controlled joint (element index)
   Scalar position_gain = 0, velocity_gain = 0;      ///< final total kp, kv
   std::vector<ModeCheck<Scalar>> higher_modes;      ///< the first check_modes closed-loop eigenvalues
+  /// The certificate of the closed-loop eigenvalue list (RootSet::certified and its counts).
+  bool higher_modes_certified = false;
+  int higher_modes_found = 0, higher_modes_counted = -1;
   bool dominant_placed = true;  ///< false when the placed poles are not the lowest-frequency ones
   std::vector<std::string> warnings;
   std::optional<BasicChain<Scalar>> closed_loop;  ///< the chain with the final gains
@@ -239,6 +242,10 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
   result.velocity_gain = kv;
 
   // higher modes (sec. 4.3.3)
+  result.higher_modes_certified = true_roots.certified;
+  result.higher_modes_found = true_roots.found_in_disc;
+  result.higher_modes_counted = true_roots.counted_in_disc;
+  if (!true_roots.certified) result.warnings.push_back("closed-loop eigenvalues not certified: " + true_roots.message);
   const auto& placed = result.iterations.back().true_poles;
   for (std::size_t k = 0; k < true_roots.roots.size() && static_cast<int>(k) < spec.check_modes; ++k) {
     ModeCheck<Scalar> mc;

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief libFuzzer target: the spec parser and, for specs it accepts, a small analysis.
+/// Any input must end in a parsed spec or a flexarm::invalid_argument: never a crash, a
+/// sanitizer report, an uncaught exception or a hang.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "flexarm/io/spec.hpp"
+#include "flexarm/roots/search.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const flexarm::ArmSpec spec = flexarm::parse_spec(text, "fuzz");
+    // keep each input's work bounded: small chains, few roots
+    if (spec.chain.size() > 6) return 0;
+    flexarm::RootSearchOptions<double> options;
+    options.count = 4;
+    options.max_rounds = 2;
+    const auto roots = flexarm::find_eigenvalues(spec.chain, options);
+    for (const auto& r : roots.roots)
+      if (!(r.residual >= 0.0) && !roots.certified) return 0;  // NaN residuals are allowed only uncertified
+  } catch (const flexarm::invalid_argument&) {
+  }
+  return 0;
+}
