@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "flexarm/io/sizing_spec.hpp"
+
+using namespace flexarm;
+
+namespace {
+
+std::string example(const std::string& name) { return std::string(FLEXARM_SOURCE_DIR) + "/examples/specs/" + name; }
+
+const char* kMinimal = R"({
+  "name": "t",
+  "arm": {"length": 1.4, "payload_mass": 10},
+  "stiffness": {"servo_bandwidth_hz": 10}
+})";
+
+/// kMinimal with `key` of `object` ("" for the top level) set to the raw JSON `value`.
+std::string with(const std::string& object, const std::string& key, const std::string& value) {
+  nlohmann::json j = nlohmann::json::parse(kMinimal);
+  nlohmann::json v = nlohmann::json::parse(value);
+  if (object.empty())
+    j[key] = v;
+  else
+    j[object][key] = v;
+  return j.dump();
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_sizing_spec(text, "t.json");
+  } catch (const invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("the example sizing specs parse", "[sizing][io]") {
+  const SizingSpec steel = load_sizing_spec(example("sizing_steel.json"));
+  CHECK(steel.name == "sizing_steel");
+  CHECK(steel.problem.arm.length == 1.4);
+  CHECK(steel.problem.arm.payload_mass == 10.0);
+  CHECK(steel.problem.arm.link_material.name == "steel");
+  CHECK(steel.drive_follows_link);
+  CHECK(steel.problem.servo_bandwidth == Approx(2 * 3.14159265358979323846 * 10).epsilon(1e-15));
+  CHECK(steel.problem.required_clamped_frequency() == Approx(188.49555921538757).epsilon(1e-15));
+  REQUIRE(steel.sweep);
+  CHECK(steel.sweep->materials.size() == 2);
+  CHECK(steel.sweep->materials[1].name == "aluminium");
+  CHECK(!steel.notes.empty());
+  const SizingSpec al = load_sizing_spec(example("sizing_aluminium.json"));
+  CHECK(al.problem.arm.link_material.name == "aluminium");
+  CHECK(al.problem.arm.drive_material.name == "aluminium");
+}
+
+TEST_CASE("the headline example of the steel spec", "[sizing][io][paper]") {
+  SizingSpec spec = load_sizing_spec(example("sizing_steel.json"));
+  spec.sweep.reset();
+  const SizingStudy study = run_sizing_study(spec);
+  REQUIRE(study.ok());
+  const auto& d = study.design;
+  // sec. 2.3: pi rad in 1 s strength-limited -> "approximately 1.5 rad" stiffness-limited;
+  // this model with the spec's 10 Hz servo: 1.79 rad (docs/sizing.md explains the gap)
+  CHECK(d.angle_strength == Approx(3.141592653589793).epsilon(1e-15));
+  CHECK(d.angle_stiffness == Approx(1.788291).epsilon(1e-6));
+  CHECK(d.strength.radius == Approx(0.016920).epsilon(1e-4));
+  CHECK(d.stiffness.radius == Approx(0.06296).epsilon(1e-3));
+}
+
+TEST_CASE("materials in a spec: built-in, overridden, custom; the drive's own", "[sizing][io]") {
+  auto spec = parse_sizing_spec(with("arm", "material", R"({"base": "steel", "allowable_stress": 1e8})"));
+  CHECK(spec.problem.arm.link_material.name == "steel");
+  CHECK(spec.problem.arm.link_material.allowable_stress == 1e8);
+  CHECK(spec.problem.arm.link_material.youngs_modulus == 200e9);
+  spec = parse_sizing_spec(
+      with("arm", "material", R"({"name": "cfrp", "youngs_modulus": 1.2e11, "density": 1600, "allowable_stress": 5e8})"));
+  CHECK(spec.problem.arm.link_material.name == "cfrp");
+  CHECK(spec.problem.arm.drive_material.name == "cfrp");
+  spec = parse_sizing_spec(with("arm", "drive", R"({"material": "titanium", "spans": 1})"));
+  CHECK(!spec.drive_follows_link);
+  CHECK(spec.problem.arm.drive_material.name == "titanium");
+  CHECK(spec.problem.arm.drive_spans == 1);
+  CHECK(sweep_problem(spec, materials::aluminium(), 1.0, 2.0).arm.drive_material.name == "titanium");
+}
+
+TEST_CASE("bad sizing specs are rejected with a JSON pointer", "[sizing][io]") {
+  using Catch::StartsWith;
+  CHECK_THAT(error_of(with("arm", "lenght", "1")), StartsWith("/arm/lenght: unknown field"));
+  CHECK_THAT(error_of(with("", "extra", "1")), StartsWith("/extra: unknown field"));
+  CHECK_THAT(error_of(with("arm", "length", "\"NaN\"")), StartsWith("/arm/length: expected a number, got string \"NaN\""));
+  CHECK_THAT(error_of(with("arm", "length", "-1")), StartsWith("/arm/length: must be positive"));
+  CHECK_THAT(error_of(with("arm", "length", "0")), StartsWith("/arm/length: must be positive"));
+  CHECK_THAT(error_of(with("arm", "payload_mass", "-0.1")), StartsWith("/arm/payload_mass: must be non-negative"));
+  CHECK_THAT(error_of(with("arm", "inner_radius_ratio", "1")), StartsWith("/arm/inner_radius_ratio: must be below 1"));
+  CHECK_THAT(error_of(with("arm", "material", "\"cheese\"")), StartsWith("/arm/material: unknown material"));
+  CHECK_THAT(error_of(with("arm", "material", R"({"youngs_modulus": 1e9, "allowable_stress": 1e6})")),
+             StartsWith("/arm/material/density: missing field"));
+  CHECK_THAT(error_of(with("arm", "material", R"({"base": "steel", "allowable_stress": 3e11})")),
+             StartsWith("/arm/material/allowable_stress: must be below youngs_modulus"));
+  CHECK_THAT(error_of(with("arm", "material", R"({"base": "steel", "density": 0})")),
+             StartsWith("/arm/material/density: must be positive"));
+  CHECK_THAT(error_of(with("arm", "drive", R"({"spans": 1.5})")), StartsWith("/arm/drive/spans: must be an integer"));
+  CHECK_THAT(error_of(with("arm", "drive", R"({"belts": 2})")), StartsWith("/arm/drive/belts: unknown field"));
+  CHECK_THAT(error_of(with("stiffness", "servo_bandwidth_hz", "0")),
+             StartsWith("/stiffness/servo_bandwidth_hz: must be positive"));
+  CHECK_THAT(error_of(with("stiffness", "alpha", "null")), StartsWith("/stiffness/alpha: expected a number"));
+  CHECK_THAT(error_of(with("stiffness", "shoulder_weight", "-1")), StartsWith("/stiffness/shoulder_weight"));
+  CHECK_THAT(error_of(with("", "motion", R"({"time": 0})")), StartsWith("/motion/time: must be positive"));
+  CHECK_THAT(error_of(with("", "sweep", R"({"lengths": [], "payload_masses": [1]})")),
+             StartsWith("/sweep/lengths: must not be empty"));
+  CHECK_THAT(error_of(with("", "sweep", R"({"lengths": [1, -2], "payload_masses": [1]})")),
+             StartsWith("/sweep/lengths/1: must be positive"));
+  CHECK_THAT(error_of(with("", "sweep", R"({"lengths": [1], "payload_masses": [1], "materials": ["steel", 3]})")),
+             StartsWith("/sweep/materials/1: expected an object"));
+  CHECK_THAT(error_of(with("", "notes", R"({"a": 1})")), StartsWith("/notes/a: expected a string"));
+  CHECK_THAT(error_of(R"({"name": "t", "arm": {"length": 1e999, "payload_mass": 1}, "stiffness": {"servo_bandwidth_hz": 1}})"),
+             StartsWith("/arm/length: number out of the range"));
+  CHECK_THAT(error_of(R"({"name": "t", "name": "u"})"), StartsWith("/name: duplicate key"));
+  CHECK_THAT(error_of(R"({"name": "t", "stiffness": {"servo_bandwidth_hz": 1}})"), StartsWith("/arm: missing field"));
+  CHECK_THAT(error_of("[1, 2]"), StartsWith("t.json: expected a JSON object"));
+  CHECK_THAT(error_of("{\"name\": "), StartsWith("t.json: invalid JSON"));
+  CHECK_THAT(error_of("  "), StartsWith("t.json: empty document"));
+  CHECK_THROWS_WITH(load_sizing_spec("/nonexistent/x.json"), StartsWith("/nonexistent/x.json: no such file"));
+  CHECK_THROWS_WITH(load_sizing_spec(FLEXARM_SOURCE_DIR), Catch::Contains("is a directory"));
+}
+
+TEST_CASE("the report: JSON fields and one CSV row per sweep point", "[sizing][io]") {
+  SizingSpec spec = parse_sizing_spec(
+      with("", "sweep", R"({"lengths": [0.8, 1.4], "payload_masses": [5, 20], "materials": ["steel", "aluminium"]})"));
+  const SizingStudy study = run_sizing_study(spec);
+  REQUIRE(study.ok());
+  const auto j = nlohmann::json::parse(sizing_report_json(study));
+  CHECK(j["status"] == "converged");
+  CHECK(j["design"]["speed"]["angle_stiffness"].get<double>() == Approx(study.design.angle_stiffness).epsilon(1e-15));
+  CHECK(j["design"]["stiffness"]["clamped_frequency"]["certified"] == true);
+  CHECK(j["spec"]["stiffness"]["required_clamped_frequency"].get<double>() ==
+        Approx(spec.problem.required_clamped_frequency()).epsilon(1e-15));
+  REQUIRE(j["sweep"]["families"].size() == 2);
+  CHECK(j["sweep"]["families"][1]["material"]["name"] == "aluminium");
+  CHECK(j["sweep"]["families"][0]["points"].size() == 4);
+
+  const std::string csv = sizing_sweep_csv(study);
+  std::istringstream in(csv);
+  std::string line;
+  int rows = 0;
+  std::getline(in, line);
+  CHECK(line.rfind("material,length,payload_mass,R_strength,", 0) == 0);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  while (std::getline(in, line)) {
+    ++rows;
+    CHECK(std::count(line.begin(), line.end(), ',') == columns);
+  }
+  CHECK(rows == 8);
+}
+
+TEST_CASE("flexarm_design sizing: report, CSV and exit codes", "[sizing][cli]") {
+  const std::string exe = FLEXARM_DESIGN_EXE;
+  if (exe.empty() || !std::filesystem::exists(exe)) {
+    WARN("flexarm_design is not built; the CLI test is skipped");
+    return;
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("flexarm_sizing_cli_" + std::to_string(std::rand()));
+  fs::create_directories(dir);
+  const fs::path spec = dir / "spec.json", report = dir / "report.json", csv = dir / "sweep.csv", bad = dir / "bad.json";
+  std::ofstream(spec) << with("", "sweep", R"({"lengths": [1.0, 1.4], "payload_masses": [10]})");
+  std::ofstream(bad) << with("arm", "length", "-1");
+  auto run = [&](const std::string& args) {
+    const int status = std::system((exe + " sizing " + args + " 2>" + (dir / "stderr.txt").string()).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  CHECK(run(spec.string() + " --quiet --output " + report.string() + " --csv " + csv.string()) == 0);
+  std::ifstream r(report);
+  const auto j = nlohmann::json::parse(r);
+  CHECK(j["status"] == "converged");
+  CHECK(j["sweep"]["families"][0]["points"].size() == 2);
+  std::ifstream c(csv);
+  const std::string text((std::istreambuf_iterator<char>(c)), std::istreambuf_iterator<char>());
+  CHECK(std::count(text.begin(), text.end(), '\n') == 3);
+  CHECK(run(bad.string() + " --output " + (dir / "none.json").string()) == 2);
+  CHECK(!fs::exists(dir / "none.json"));
+  std::ifstream e(dir / "stderr.txt");
+  const std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  CHECK(err.find("/arm/length: must be positive") != std::string::npos);
+  CHECK(run(spec.string() + " --frobnicate") == 2);
+  CHECK(run("--help > /dev/null") == 0);
+  fs::remove_all(dir);
+}
