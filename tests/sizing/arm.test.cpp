@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+#include "flexarm/sizing/arm.hpp"  // first: the header compiles on its own
+
 #include <catch2/catch.hpp>
 #include <cmath>
 

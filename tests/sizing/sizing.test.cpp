@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
+#include "flexarm/sizing/sizing.hpp"  // first: the header compiles on its own
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
-
-#include "flexarm/sizing/sizing.hpp"
 
 using namespace flexarm;
 
@@ -186,4 +186,29 @@ TEST_CASE("sizing validates its problem with field names", "[sizing]") {
   p = headline();
   p.arm.length = std::nan("");
   CHECK_THROWS_WITH(size_arm(p), "/arm/length: must be a finite number");
+}
+
+TEST_CASE("the sizing is templated on the scalar: long double agrees with double", "[sizing][scalar]") {
+  const SizingProblem p = headline();
+  BasicSizingProblem<long double> q;
+  q.arm.length = 1.4L;
+  q.arm.payload_mass = 10.0L;
+  q.arm.link_material = materials::steel<long double>();
+  q.arm.drive_material = materials::steel<long double>();
+  q.angle = 3.14159265358979323846264338327950288L;
+  q.servo_bandwidth = 2 * q.angle * 10;
+  const auto s = strength_design(p);
+  const auto sl = strength_design(q);
+  REQUIRE(sl.status == Status::converged);
+  // 1e-12: double rounding of the same Newton iteration
+  CHECK(static_cast<double>(sl.radius) == Approx(s.radius).epsilon(1e-12));
+  // the exact drive solve at one radius, and its check by the long-double root search
+  const long double R = 0.07L, omega = 150.0L;
+  const auto kl = required_joint_stiffness(q.arm, R, omega);
+  const auto kd = required_joint_stiffness(p.arm, 0.07, 150.0);
+  REQUIRE(kl.feasible);
+  CHECK(static_cast<double>(kl.stiffness) == Approx(kd.stiffness).epsilon(1e-10));
+  const auto f = clamped_frequency(q.arm.clamped_chain_with_stiffness(R, kl.stiffness));
+  CHECK(f.certified);
+  CHECK(static_cast<double>(f.value) == Approx(150.0).epsilon(1e-12));
 }
