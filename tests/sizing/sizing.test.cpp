@@ -212,3 +212,15 @@ TEST_CASE("the sizing is templated on the scalar: long double agrees with double
   CHECK(f.certified);
   CHECK(static_cast<double>(f.value) == Approx(150.0).epsilon(1e-12));
 }
+
+TEST_CASE("a slow enough servo costs nothing: strength governs, no penalty", "[sizing][speed]") {
+  SizingProblem p = headline();
+  p.servo_bandwidth = 2 * kPi * 0.2;  // 0.6 Hz clamped: below even the strength-limited arm's
+  const auto r = size_arm(p);
+  REQUIRE(r.status == Status::converged);
+  CHECK(!r.stiffness_governs);
+  CHECK(r.stiffness.radius < r.strength.radius);
+  CHECK(r.strength.clamped_frequency.value > p.required_clamped_frequency());
+  CHECK(r.speed_ratio == 1.0);
+  CHECK(r.angle_stiffness == Approx(kPi).epsilon(1e-15));
+}
