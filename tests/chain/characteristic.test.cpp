@@ -1,0 +1,370 @@
+// SPDX-License-Identifier: MIT
+// Truth tests of the characteristic function D(s) = det P_h(s) * prod k_eff(s) (eqs. 7-8):
+// closed forms of det P_h for single beams, agreement with the textbook product in long
+// double, symmetries, and the invariants of its roots (splitting beams, conjugate pairs,
+// precision independence) including the two traps of the plain formulation.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "flexarm/chain/characteristic.hpp"
+#include "flexarm/roots/argument_principle.hpp"
+#include "flexarm/roots/muller.hpp"
+#include "flexarm/roots/search.hpp"
+#include "support/reference_roots.hpp"
+
+using namespace flexarm;
+using flexarm_test::ComplexL;
+using flexarm_test::Real;
+
+namespace {
+
+ComplexL to_ld(complex z) { return {z.real(), z.imag()}; }
+
+// D(s) as a long-double number (mantissa * exp(log_scale) is finite in long double far beyond
+// the double overflow).
+ComplexL value_ld(const CharacteristicValue<double>& d) {
+  return to_ld(d.value.mantissa) * std::exp(Real(d.value.log_scale));
+}
+
+constexpr std::array<Boundary, 4> kBoundaries{Boundary::clamped, Boundary::pinned, Boundary::free, Boundary::sliding};
+
+// det P_h of a single beam with L = EI = mu = 1 (so beta^4 = -s^2 and a = 1), worked out by
+// hand from the 2x2 minors of T (sec. 3.2) with C0..C3 in closed form. The frequency
+// equations of closed_forms.test.cpp are the zeros of these.
+ComplexL single_beam_determinant(Boundary left, Boundary right, ComplexL b) {
+  const ComplexL ch = std::cosh(b), sh = std::sinh(b), c = std::cos(b), sn = std::sin(b);
+  const ComplexL b2 = b * b, b3 = b2 * b, b4 = b2 * b2;
+  using B = Boundary;
+  if (left == B::clamped && right == B::free) return (1.0L + ch * c) / 2.0L;  // C0^2 - b^4 C1 C3
+  if (left == B::free && right == B::free) return b4 * (1.0L - ch * c) / 2.0L;  // b^8 (C2^2 - C1 C3)
+  if (left == B::clamped && right == B::clamped) return (1.0L - ch * c) / (2.0L * b4);  // C2^2 - C1 C3
+  if (left == B::pinned && right == B::free) return b * (sh * c - sn * ch) / 2.0L;  // b^4 (C0 C3 - C1 C2)
+  if (left == B::clamped && right == B::pinned) return (sn * ch - sh * c) / (2.0L * b3);  // C1 C2 - C0 C3
+  if (left == B::pinned && right == B::pinned) return sh * sn / b2;  // C1^2 - b^4 C3^2
+  if (left == B::sliding && right == B::free) return -b3 * (ch * sn + c * sh) / 2.0L;  // b^8 C2 C3 - b^4 C0 C1
+  if (left == B::sliding && right == B::sliding) return -b2 * sh * sn;  // b^8 C3^2 - b^4 C1^2
+  throw std::logic_error("no closed form for this pair");
+}
+
+// A chain with every element type, damping and joint feedback: no symmetry to hide errors.
+template <class Scalar>
+BasicChain<Scalar> mixed_chain(Boundary left, Boundary right) {
+  using S = Scalar;
+  return BasicChain<Scalar>({BasicBeam<S>{S(0.7), S(1.3), S(0.8)}, BasicRotaryJoint<S>{S(5), S(0.3), S(0.5), S(0.1), true},
+                             BasicPointMass<S>{S(0.4), S(0.05)}, BasicBeam<S>{S(0.5), S(2), S(1.5)},
+                             BasicTranslationalSpring<S>{S(3), S(0.2)}, BasicRigidLink<S>{S(0.2)},
+                             BasicRigidBody<S>{S(0.3), S(0.02), S(0.1), S(0.04)}, BasicBeam<S>{S(0.3), S(1), S(1)}},
+                            left, right);
+}
+
+std::vector<complex> sample_s(double magnitude) {
+  std::vector<complex> out;
+  for (double angle : {0.1, 0.3, 0.55, 0.7, 0.9, -0.35, -0.8}) out.push_back(std::polar(magnitude, angle * 3.14159265358979323846));
+  return out;
+}
+
+RootSet<double> roots_of(const Chain& chain, int count) {
+  RootSearchOptions<double> options;
+  options.count = count;
+  return find_eigenvalues(chain, options);
+}
+
+}  // namespace
+
+TEST_CASE("D(s) of a single beam equals det P_h in closed form, for 8 boundary pairs", "[chain][characteristic]") {
+  const Chain::element_type beam = Beam{1.0, 1.0, 1.0};
+  double worst = 0;
+  for (const auto& [left, right] : {std::pair{Boundary::clamped, Boundary::free}, std::pair{Boundary::free, Boundary::free},
+                                    std::pair{Boundary::clamped, Boundary::clamped}, std::pair{Boundary::pinned, Boundary::free},
+                                    std::pair{Boundary::clamped, Boundary::pinned}, std::pair{Boundary::pinned, Boundary::pinned},
+                                    std::pair{Boundary::sliding, Boundary::free}, std::pair{Boundary::sliding, Boundary::sliding}}) {
+    const Chain chain({beam}, left, right);
+    for (double magnitude : {0.3, 3.0, 30.0, 300.0, 2500.0}) {  // |beta| from 0.55 to 50
+      for (const complex s : sample_s(magnitude)) {
+        const auto d = characteristic(chain, s);
+        const ComplexL b = std::sqrt(ComplexL(0, -1) * to_ld(s));
+        const ComplexL expected = single_beam_determinant(left, right, b);
+        const double err = static_cast<double>(std::abs(value_ld(d) - expected) / std::abs(expected));
+        INFO(to_string(left) << "-" << to_string(right) << " s = " << s << ": D = " << d.value.mantissa << " e^"
+                             << d.value.log_scale << ", relative error " << err);
+        // D ~ cosh(b) cos(b) has relative condition ~|b| in b, and b carries one rounding, so
+        // the error is ~|b| eps <= 1.1e-14 at |b| = 50; 1e-13 gives a margin of ~10.
+        CHECK(err <= 1e-13);
+        worst = std::max(worst, err);
+      }
+    }
+  }
+  INFO("worst relative error " << worst);
+  CHECK(worst <= 1e-13);
+}
+
+TEST_CASE("D(s) equals the textbook product det P_h * prod k_eff in long double, every boundary pair", "[chain][characteristic]") {
+  // Moderate |s| (beta_total <= ~4.4): there the plain product in long double loses at most
+  // eps_ld e^(2 beta_total) ~ 1e-15 relative to cancellation, so it is a valid reference.
+  const BasicRotaryJoint<Real> joint{5, 0.3, 0.5, 0.1, true};
+  double worst = 0;
+  for (Boundary left : kBoundaries) {
+    for (Boundary right : kBoundaries) {
+      const auto chain = mixed_chain<double>(left, right);
+      const auto chain_ld = mixed_chain<Real>(left, right);
+      for (double magnitude : {0.05, 1.0, 4.0, 10.0}) {
+        for (const complex s : sample_s(magnitude)) {
+          const auto d = characteristic(chain, s);
+          const ComplexL expected = plain_determinant(chain_ld, to_ld(s)) * joint.effective_stiffness(to_ld(s));
+          const double err = static_cast<double>(std::abs(value_ld(d) - expected) / std::abs(expected));
+          INFO(to_string(left) << "-" << to_string(right) << " s = " << s << " relative error " << err);
+          // each element contributes a few roundings (plus |beta| eps from beta), a dozen
+          // elements: ~1e-14; 1e-12 leaves room for samples that fall near a root of D
+          CHECK(err <= 1e-12);
+          worst = std::max(worst, err);
+        }
+      }
+    }
+  }
+  INFO("worst relative error " << worst);
+  CHECK(worst <= 1e-12);
+}
+
+TEST_CASE("D of a real chain is real on the real axis and conjugate-symmetric", "[chain][characteristic]") {
+  const auto chain = mixed_chain<double>(Boundary::clamped, Boundary::free);
+  for (double magnitude : {0.5, 5.0, 50.0, 500.0}) {
+    for (const complex s : sample_s(magnitude)) {
+      const ComplexL a = value_ld(characteristic(chain, s)), b = value_ld(characteristic(chain, std::conj(s)));
+      // both sides are computed independently (beta of conj s is not conj beta: it is i times it
+      // or its conjugate), so they differ by rounding: ~|beta| eps per beam, 1e-13 with margin
+      CHECK(static_cast<double>(std::abs(a - std::conj(b)) / std::abs(a)) <= 1e-13);
+    }
+    const ComplexL r = value_ld(characteristic(chain, complex(-magnitude, 0)));
+    CHECK(static_cast<double>(std::abs(r.imag()) / std::abs(r)) <= 1e-13);
+  }
+}
+
+TEST_CASE("the residual `relative` is ~0 at roots and O(1) away from them", "[chain][characteristic]") {
+  const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
+  const auto betas = flexarm_test::positive_roots(flexarm_test::frequency_equation::clamped_free, 30);
+  for (Real b : betas) {
+    const auto at_root = characteristic(beam, complex(0, static_cast<double>(b * b)));
+    const auto between = characteristic(beam, complex(0, static_cast<double>((b + 1.5L) * (b + 1.5L))));
+    INFO("b = " << static_cast<double>(b) << ": relative at the root " << at_root.relative << ", between roots "
+                << between.relative);
+    CHECK(at_root.relative >= 0);
+    CHECK(between.relative <= 1.0);
+    // At the rounded root the floor is not |beta| eps but ~0.4 |beta|^2 eps (measured 8e-13
+    // at b = 93): `relative` divides by the largest Plucker coordinate, and the coordinates
+    // carry different units (products of two of [-w], [psi], [M], [V]), so the rounding noise
+    // of the demanded minor is magnified by a unit-dependent factor, ~kappa^2 = b^2 here (see
+    // the known-issue case below). 16 b^2 eps: a margin of ~40 over the measured floor.
+    CHECK(at_root.relative <= 16 * static_cast<double>(b * b) * std::numeric_limits<double>::epsilon());
+    // half a mode spacing away, the propagated plane is far from the demanded one
+    CHECK(between.relative >= 1e-3);
+  }
+}
+
+TEST_CASE("known issue: `relative` is not dimensionless", "[chain][characteristic][!mayfail]") {
+  // Reported to the owner of chain/characteristic.hpp. Scaling EI and mu together by 1e6
+  // leaves every eigenvalue (and the mode shapes) unchanged, but the Plucker coordinates
+  // propagated by characteristic() mix minors with the units of 1, L, EI, EI^2 ..., so their
+  // largest entry - the normaliser of `relative` - changes with the units: the residual at the
+  // same root grows ~1e6-fold (measured 4e-14 -> 5e-8 over the first 20 cantilever roots),
+  // and L = 1e-3 grows it ~1e3-fold. A dimensionless residual must not depend on the units.
+  double residual_unit = 0, residual_scaled = 0;
+  for (double scale : {1.0, 1e6}) {
+    const auto found = roots_of(Chain({Beam{1.0, scale, scale}}, Boundary::clamped, Boundary::free), 20);
+    REQUIRE(found.certified);
+    double worst = 0;
+    for (const auto& r : found.roots) worst = std::max(worst, r.residual);
+    (scale == 1.0 ? residual_unit : residual_scaled) = worst;
+  }
+  INFO("worst residual of the first 20 roots: EI = mu = 1: " << residual_unit << ", EI = mu = 1e6: " << residual_scaled);
+  CHECK(residual_scaled <= 100 * residual_unit);
+}
+
+TEST_CASE("trap 1: the plain product loses all digits at high frequency, the compound does not", "[chain][characteristic]") {
+  // det P_h of a cantilever is C0^2 - b^4 C1 C3 = (1 + cosh b cos b) / 2: the plain product
+  // forms two terms ~cosh^2(b) / 4 and subtracts them, so its absolute error is ~eps cosh^2 b,
+  // i.e. a relative error ~eps cosh b. At the 12th root, b = 36.1, cosh b ~ 2e15: eps cosh b ~
+  // 0.3 in double (all digits gone), ~1.5e-4 in long double. The compound form never subtracts
+  // cosh-sized terms.
+  const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
+  const BasicChain<Real> beam_ld({BasicBeam<Real>{1, 1, 1}}, Boundary::clamped, Boundary::free);
+  const auto betas = flexarm_test::positive_roots(flexarm_test::frequency_equation::clamped_free, 12);
+  const Real b12 = betas[11];
+  const double omega = static_cast<double>(b12 * b12), spacing = 2 * static_cast<double>(b12) * 3.14159265358979323846;
+
+  // (a) the value of D a quarter of a mode spacing above the 12th root, against the closed form
+  const double w = omega + 0.25 * spacing;
+  const Real bw = std::sqrt(Real(w));
+  const Real exact = (1 + std::cosh(bw) * std::cos(bw)) / 2;
+  const double plain_err = static_cast<double>(std::abs(to_ld(plain_determinant(beam, complex(0, w))) - exact) / std::abs(exact));
+  const double plain_ld_err = static_cast<double>(std::abs(plain_determinant(beam_ld, ComplexL(0, w)) - exact) / std::abs(exact));
+  const double compound_err = static_cast<double>(std::abs(value_ld(characteristic(beam, complex(0, w))) - exact) / std::abs(exact));
+  INFO("relative error of D: plain " << plain_err << ", plain in long double " << plain_ld_err << ", compound " << compound_err);
+  CHECK(plain_err > 1e-2);               // expected ~eps cosh b ~ 0.3: not one digit is safe
+  CHECK(plain_ld_err < 1e-2);            // expected ~eps_ld cosh b ~ 1.5e-4
+  CHECK(plain_err > 30 * plain_ld_err);  // the gap is the ratio of the epsilons, ~2000
+  CHECK(compound_err <= 1e-13);          // ~|b| eps, as for every other beam test
+
+  // (b) the 12th root itself, by Muller from the same seeds (a fifth of a spacing around it)
+  auto plain = [&](const complex& s) { return ScaledComplex<double>{plain_determinant(beam, s), 0.0}; };
+  auto plain_ld = [&](const ComplexL& s) { return ScaledComplex<Real>{plain_determinant(beam_ld, s), 0.0L}; };
+  auto compound = [&](const complex& s) { return characteristic(beam, s).value; };
+  const double x0 = omega - 0.2 * spacing, x1 = omega + 0.15 * spacing, x2 = omega + 0.1 * spacing;
+  const auto rp = muller<double>(plain, complex(0, x0), complex(0, x1), complex(0, x2));
+  const auto rl = muller<Real>(plain_ld, ComplexL(0, x0), ComplexL(0, x1), ComplexL(0, x2));
+  const auto rc = muller<double>(compound, complex(0, x0), complex(0, x1), complex(0, x2));
+  const double root_plain = std::abs(rp.root - complex(0, omega)) / omega;
+  const double root_plain_ld = static_cast<double>(std::abs(rl.root - ComplexL(0, b12 * b12)) / (b12 * b12));
+  const double root_compound = std::abs(rc.root - complex(0, omega)) / omega;
+  INFO("12th root relative error: plain " << root_plain << ", plain in long double " << root_plain_ld << ", compound "
+                                          << root_compound);
+  // The plain root sits where the rounding noise (~eps cosh^2 b) equals the slope (~cosh b)
+  // times the offset: an offset ~eps cosh b ~ 0.3 in b, i.e. ~1e-2 relative in omega = b^2
+  // (measured 7.7e-3). Anything above 1e-6 misses the 1e-10 goal by four orders.
+  CHECK(root_plain > 1e-6);
+  CHECK(root_plain > 30 * root_plain_ld);
+  REQUIRE(rc.status == Status::converged);
+  CHECK(root_compound <= 1e-10);  // the issue's bound
+}
+
+TEST_CASE("trap 2: the k = 1e-6 soft joint of Fig. 4-1", "[chain][characteristic]") {
+  // Two beams L = 0.5, EI = mu = 1, clamped-free, a joint of stiffness 1e-6 between them. The
+  // outer beam swings almost rigidly about the joint: omega_1 ~ sqrt(k / J), J = mu l^3 / 3,
+  // which is 0.004899 (the paper's value). The plain T of the joint contains 1/k = 1e6, whose
+  // products with the beams' entries swamp the rest: the plain determinant loses the higher
+  // roots. The compound carries k_eff as a factor instead.
+  const Chain soft({Beam{0.5, 1.0, 1.0}, RotaryJoint{1e-6}, Beam{0.5, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
+  const BasicChain<Real> soft_ld({BasicBeam<Real>{0.5L, 1, 1}, BasicRotaryJoint<Real>{1e-6L}, BasicBeam<Real>{0.5L, 1, 1}},
+                                 Boundary::clamped, Boundary::free);
+  RootSearchOptions<double> options;
+  options.count = 20;
+  RootSearchOptions<Real> options_ld;
+  options_ld.count = 20;
+  const auto r = find_eigenvalues(soft, options);
+  const auto r_ld = find_eigenvalues(soft_ld, options_ld);
+  REQUIRE(r.certified);
+  REQUIRE(r_ld.certified);
+  REQUIRE(r.roots.size() == r_ld.roots.size());
+
+  // the first root: 0.004899 j to 4 digits (the paper prints 0.004899)
+  CHECK(std::abs(r.roots[1].value - complex(0, 0.004899)) <= 0.5e-6);
+  CHECK(std::abs(r.roots[0].value - complex(0, -0.004899)) <= 0.5e-6);
+  // the rigid-pendulum estimate sqrt(k / (mu l^3 / 3)) = sqrt(2.4e-5) agrees to the order of the
+  // outer beam's flexibility (k l / EI ~ 5e-7 relative)
+  CHECK(std::abs(r.roots[1].value.imag() - std::sqrt(2.4e-5)) <= 1e-5 * std::sqrt(2.4e-5));
+
+  double worst = 0;
+  for (std::size_t k = 0; k < r.roots.size(); ++k) {
+    const double err = static_cast<double>(std::abs(to_ld(r.roots[k].value) - r_ld.roots[k].value) / std::abs(r_ld.roots[k].value));
+    INFO("root " << k << ": " << r.roots[k].value << ", relative difference to long double " << err);
+    CHECK(err <= 1e-12);  // the issue's bound: the double result is as good as long double
+    worst = std::max(worst, err);
+  }
+  INFO("worst double vs long double " << worst);
+
+  // the locked chain is the cantilever of length 1: 3.516015 j (1.87510407^2), to the 7 digits
+  // quoted
+  const auto locked = roots_of(soft.with_joints_locked(), 2);
+  REQUIRE(locked.certified);
+  CHECK(std::abs(locked.roots[1].value - complex(0, 3.516015)) <= 0.5e-6);
+
+  // The trap itself: the plain formulation (det P_h * k_eff from the plain product) run
+  // through the same search loses the higher roots; measured: 1e-10 at the 2nd pair, 1e-7 at
+  // the 3rd, and from the 5th pair on it reports roots that do not exist.
+  const RotaryJoint joint{1e-6};
+  const auto plain = find_eigenvalues_of(
+      soft, [&](const complex& s) { return ScaledComplex<double>{plain_determinant(soft, s) * joint.effective_stiffness(s), 0.0}; },
+      options);
+  double plain_worst = 0;
+  for (std::size_t k = 0; k < std::min(plain.roots.size(), r_ld.roots.size()); ++k)
+    plain_worst = std::max(plain_worst, static_cast<double>(std::abs(to_ld(plain.roots[k].value) - r_ld.roots[k].value) /
+                                                            std::abs(r_ld.roots[k].value)));
+  INFO("plain formulation worst relative error " << plain_worst << " (" << plain.message << ")");
+  CHECK(plain_worst > 1e-6);
+}
+
+TEST_CASE("splitting a beam into 2..16 pieces does not move its first 20 eigenvalues", "[chain][characteristic]") {
+  const double L = 1.4, EI = 2.2, mu = 0.7;
+  const auto whole = roots_of(Chain({Beam{L, EI, mu}}, Boundary::clamped, Boundary::free), 20);
+  REQUIRE(whole.certified);
+  std::mt19937 rng(20240517);  // fixed seed: the unequal splits are reproducible
+  std::uniform_real_distribution<double> piece(0.2, 1.0);
+  double worst = 0;
+  for (int n = 2; n <= 16; ++n) {
+    for (bool equal : {true, false}) {
+      std::vector<double> w(static_cast<std::size_t>(n), 1.0);
+      if (!equal)
+        for (double& x : w) x = piece(rng);
+      double total = 0;
+      for (double x : w) total += x;
+      std::vector<Chain::element_type> parts;
+      double used = 0;
+      for (int i = 0; i < n; ++i) {
+        // the last piece takes the remainder, so the lengths sum to L up to one rounding
+        const double len = i + 1 < n ? L * w[static_cast<std::size_t>(i)] / total : L - used;
+        used += len;
+        parts.push_back(Beam{len, EI, mu});
+      }
+      const auto split = roots_of(Chain(parts, Boundary::clamped, Boundary::free), 20);
+      INFO(n << (equal ? " equal" : " unequal") << " pieces: " << split.message);
+      REQUIRE(split.certified);
+      REQUIRE(split.roots.size() == whole.roots.size());
+      for (std::size_t k = 0; k < whole.roots.size(); ++k) {
+        const double err = std::abs(split.roots[k].value - whole.roots[k].value) / std::abs(whole.roots[k].value);
+        INFO("root " << k << ": " << split.roots[k].value << " vs " << whole.roots[k].value);
+        // the issue's bound; each piece adds a few roundings to D, so ~n eps
+        CHECK(err <= 1e-12);
+        worst = std::max(worst, err);
+      }
+    }
+  }
+  INFO("worst relative change " << worst);
+  CHECK(worst <= 1e-12);
+}
+
+TEST_CASE("roots of real chains come in conjugate pairs, and a full-circle count confirms them", "[chain][characteristic]") {
+  for (Boundary right : {Boundary::free, Boundary::pinned}) {
+    const auto chain = mixed_chain<double>(Boundary::clamped, right);
+    const auto found = roots_of(chain, 12);
+    INFO(found.message);
+    REQUIRE(found.certified);
+    // every reported root and its conjugate are zeros of D (checked independently of how the
+    // search builds the list), by a scale-free test: |D| there is tiny against |D| a relative
+    // distance 1e-6 away. For a simple root accurate to ~1e-14 the ratio is ~1e-8; 1e-5 still
+    // rejects any point that is not a root to better than ~1e-11.
+    auto abs_d = [&](const complex& s) { return std::abs(value_ld(characteristic(chain, s))); };
+    for (const auto& r : found.roots) {
+      for (const complex z : {r.value, std::conj(r.value)}) {
+        const double h = 1e-6 * std::abs(z);
+        const Real ratio = abs_d(z) / std::max(abs_d(z + complex(h, 0)), abs_d(z + complex(0, h)));
+        INFO("root " << r.value << ", testing " << z << ": ratio " << static_cast<double>(ratio));
+        CHECK(ratio <= 1e-5L);
+      }
+    }
+    // the count over the whole circle, without assuming the symmetry the search exploits
+    RootCountOptions<double> count_options;
+    count_options.initial_samples = 256;
+    const auto full = count_roots_in_disc<double>([&](const complex& s) { return characteristic(chain, s).value; },
+                                                  complex(0), found.radius, false, count_options);
+    REQUIRE(full.reliable);
+    CHECK(full.count == found.found_in_disc);
+    // and the reported list is closed under conjugation (pairs adjacent, -i first)
+    for (std::size_t k = 0; k < found.roots.size();) {
+      const complex a = found.roots[k].value;
+      if (a.imag() == 0) {  // a real root stands alone
+        ++k;
+        continue;
+      }
+      REQUIRE(k + 1 < found.roots.size());
+      const complex b = found.roots[k + 1].value;
+      CHECK(a.imag() < 0);
+      CHECK(std::abs(a - std::conj(b)) <= 1e-12 * std::abs(a));
+      k += 2;
+    }
+  }
+}

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+// Truth by closed forms: eigenvalues of single beams and of a cantilever with a tip body, from
+// frequency equations derived and solved independently (support/reference_roots.hpp).
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "flexarm/roots/search.hpp"
+#include "support/reference_roots.hpp"
+
+using namespace flexarm;
+using flexarm_test::ComplexL;
+using flexarm_test::Real;
+namespace fe = flexarm_test::frequency_equation;
+
+namespace {
+
+// The issue's acceptance bound for closed-form roots. The compound formulation does far better
+// (measured <= 5e-16: the rounding of s itself); 1e-10 is the contract, leaving room for
+// Muller's stopping rule (relative step 1e-13) and for harder chains than these.
+constexpr double kClosedFormTolerance = 1e-10;
+
+// Compares roots with the reference list; rigid-body modes (expected exactly 0) must come out
+// as exact zeros (the search divides them out and reports s = 0 itself) or within 1e-12 of
+// the first nonzero root's magnitude. Returns the worst relative error of the nonzero roots.
+double worst_relative_error(const RootSet<double>& found, const std::vector<ComplexL>& expected) {
+  REQUIRE(found.roots.size() == expected.size());
+  double scale = 0;
+  for (const auto& e : expected) scale = std::max(scale, static_cast<double>(std::abs(e)));
+  double worst = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const complex r = found.roots[k].value;
+    const auto e = expected[k];
+    INFO("root " << k << ": found " << r << ", expected (" << static_cast<double>(e.real()) << ","
+                 << static_cast<double>(e.imag()) << ")");
+    if (std::abs(e) == 0) {
+      CHECK(std::abs(r) <= 1e-12 * scale);
+      continue;
+    }
+    const double err = static_cast<double>(std::abs(ComplexL(r.real(), r.imag()) - e) / std::abs(e));
+    CHECK(err <= kClosedFormTolerance);
+    worst = std::max(worst, err);
+  }
+  return worst;
+}
+
+struct BoundaryCase {
+  const char* name;
+  Boundary left, right;
+  int zeros;                               // rigid-body roots at s = 0 (two per rigid mode)
+  std::function<std::vector<Real>(int)> betas;  // the first n positive roots b of the equation
+};
+
+std::function<std::vector<Real>(int)> roots_of(Real (*f)(Real)) {
+  return [f](int n) { return flexarm_test::positive_roots(f, n); };
+}
+// b = (n + offset) pi exactly, n = 1, 2, ...
+std::function<std::vector<Real>(int)> multiples_of_pi(Real offset) {
+  return [offset](int n) {
+    std::vector<Real> b;
+    for (int k = 1; k <= n; ++k) b.push_back((k + offset) * flexarm_test::kPi);
+    return b;
+  };
+}
+
+}  // namespace
+
+TEST_CASE("reference: the long-double frequency equations reproduce the textbook beta L", "[chain][closed_forms]") {
+  // Independent of flexarm: the standard tabulated values (e.g. Blevins, Formulas for Natural
+  // Frequency and Mode Shape), quoted to 8 decimals, so 1e-8 absolute is their own rounding.
+  const auto cf = flexarm_test::positive_roots(fe::clamped_free, 3);
+  CHECK(std::abs(static_cast<double>(cf[0]) - 1.87510407) < 1e-8);
+  CHECK(std::abs(static_cast<double>(cf[1]) - 4.69409113) < 1e-8);
+  CHECK(std::abs(static_cast<double>(cf[2]) - 7.85475744) < 1e-8);
+  const auto ff = flexarm_test::positive_roots(fe::free_free, 2);
+  CHECK(std::abs(static_cast<double>(ff[0]) - 4.73004074) < 1e-8);
+  CHECK(std::abs(static_cast<double>(ff[1]) - 7.85320462) < 1e-8);
+  const auto pf = flexarm_test::positive_roots(fe::pinned_free, 2);
+  CHECK(std::abs(static_cast<double>(pf[0]) - 3.92660231) < 1e-8);
+  CHECK(std::abs(static_cast<double>(pf[1]) - 7.06858275) < 1e-8);
+  const auto sf = flexarm_test::positive_roots(fe::sliding_free, 2);
+  CHECK(std::abs(static_cast<double>(sf[0]) - 2.36502037) < 1e-8);
+  CHECK(std::abs(static_cast<double>(sf[1]) - 5.49780392) < 1e-8);
+  // The residual of each root in its own (O(1)-bounded) equation is at long-double rounding.
+  for (Real b : cf) CHECK(std::abs(static_cast<double>(fe::clamped_free(b))) < 1e-17);
+}
+
+TEST_CASE("first 10 roots of a uniform beam for every pair of boundary conditions", "[chain][closed_forms]") {
+  const std::vector<BoundaryCase> cases{
+      {"clamped-free", Boundary::clamped, Boundary::free, 0, roots_of(fe::clamped_free)},
+      {"free-clamped", Boundary::free, Boundary::clamped, 0, roots_of(fe::clamped_free)},
+      {"pinned-free (rigid rotation at 0)", Boundary::pinned, Boundary::free, 2, roots_of(fe::pinned_free)},
+      {"free-pinned", Boundary::free, Boundary::pinned, 2, roots_of(fe::pinned_free)},
+      {"free-free (two rigid-body modes)", Boundary::free, Boundary::free, 4, roots_of(fe::free_free)},
+      {"clamped-clamped", Boundary::clamped, Boundary::clamped, 0, roots_of(fe::free_free)},
+      {"clamped-pinned", Boundary::clamped, Boundary::pinned, 0, roots_of(fe::pinned_free)},
+      {"pinned-clamped", Boundary::pinned, Boundary::clamped, 0, roots_of(fe::pinned_free)},
+      {"sliding-free (rigid translation at 0)", Boundary::sliding, Boundary::free, 2, roots_of(fe::sliding_free)},
+      {"free-sliding", Boundary::free, Boundary::sliding, 2, roots_of(fe::sliding_free)},
+      // sliding-clamped: w = A cosh + C cos, w(1) = w'(1) = 0 gives the sliding-free equation
+      {"sliding-clamped", Boundary::sliding, Boundary::clamped, 0, roots_of(fe::sliding_free)},
+      // pinned-pinned: sin b sinh b = 0, b = n pi
+      {"pinned-pinned", Boundary::pinned, Boundary::pinned, 0, multiples_of_pi(0)},
+      // sliding-sliding: sin b sinh b = 0 as well, plus the rigid translation
+      {"sliding-sliding", Boundary::sliding, Boundary::sliding, 2, multiples_of_pi(0)},
+      // sliding-pinned: w = A cosh + C cos, w(1) = w''(1) = 0 gives cos b cosh b = 0, b = (n - 1/2) pi
+      {"sliding-pinned", Boundary::sliding, Boundary::pinned, 0, multiples_of_pi(-0.5L)},
+  };
+  const int count = 10;
+  for (const auto& c : cases) {
+    SECTION(c.name) {
+      // L = 1, EI = mu = 1: omega = b^2
+      const Chain beam({Beam{1.0, 1.0, 1.0}}, c.left, c.right);
+      RootSearchOptions<double> options;
+      options.count = count;
+      const auto found = find_eigenvalues(beam, options);
+      INFO(c.name << ": " << found.message);
+      REQUIRE(found.certified);
+      const auto expected = flexarm_test::beam_spectrum(c.zeros, c.betas(count), 1, 1, 1, count);
+      const double worst = worst_relative_error(found, expected);
+      INFO("worst relative error " << worst);
+      CHECK(worst <= kClosedFormTolerance);
+    }
+  }
+}
+
+TEST_CASE("beam roots scale as omega = b^2 sqrt(EI/mu) / L^2", "[chain][closed_forms]") {
+  // Non-unit parameters check the beta of sec. 3.2 (beta^4 = -s^2 L^4 mu / EI) and the scaling
+  // of every entry of T by L, EI and a = L^2/EI.
+  const Real L = 2.5L, EI = 3.0L, mu = 0.4L;
+  const int count = 10;
+  for (const auto& [left, right, f, zeros] :
+       {std::tuple{Boundary::clamped, Boundary::free, &fe::clamped_free, 0},
+        std::tuple{Boundary::free, Boundary::free, &fe::free_free, 4},
+        std::tuple{Boundary::pinned, Boundary::free, &fe::pinned_free, 2}}) {
+    const Chain beam({Beam{static_cast<double>(L), static_cast<double>(EI), static_cast<double>(mu)}}, left, right);
+    RootSearchOptions<double> options;
+    options.count = count;
+    const auto found = find_eigenvalues(beam, options);
+    INFO(to_string(left) << "-" << to_string(right) << ": " << found.message);
+    REQUIRE(found.certified);
+    const auto expected = flexarm_test::beam_spectrum(zeros, flexarm_test::positive_roots(f, count), L, EI, mu, count);
+    CHECK(worst_relative_error(found, expected) <= kClosedFormTolerance);
+  }
+}
+
+TEST_CASE("cantilever with a tip mass, m / (mu L) = 1", "[chain][closed_forms]") {
+  // Frequency equation (derived in reference_roots.hpp, cantilever_tip_body with gamma = 0):
+  //   1 + cos b cosh b + b (m / (mu L)) (cos b sinh b - sin b cosh b) = 0.
+  auto f = [](Real b) { return fe::cantilever_tip_body(b, 1, 0); };
+  const auto betas = flexarm_test::positive_roots(f, 10);
+  // The values quoted in the issue, to 8 decimals (1e-8 absolute is their rounding).
+  CHECK(std::abs(static_cast<double>(betas[0]) - 1.24791741) < 1e-8);
+  CHECK(std::abs(static_cast<double>(betas[1]) - 4.03113944) < 1e-8);
+
+  // Non-unit parameters so that the mass ratio, not the mass, is what is held at 1.
+  const double L = 1.5, EI = 4.0, mu = 2.0, m = mu * L;
+  const Chain arm({Beam{L, EI, mu}, PointMass{m, 0.0}}, Boundary::clamped, Boundary::free);
+  RootSearchOptions<double> options;
+  options.count = 20;
+  const auto found = find_eigenvalues(arm, options);
+  REQUIRE(found.certified);
+  const auto expected = flexarm_test::beam_spectrum(0, betas, L, EI, mu, 20);
+  const double worst = worst_relative_error(found, expected);
+  INFO("worst relative error " << worst);
+  CHECK(worst <= kClosedFormTolerance);
+}
+
+TEST_CASE("cantilever with a tip rotary inertia, with and without a tip mass", "[chain][closed_forms]") {
+  // Frequency equation, alpha = m / (mu L), gamma = J / (mu L^3) (derivation in
+  // reference_roots.hpp, cantilever_tip_body):
+  //   1 + cos b cosh b + alpha b (cos b sinh b - sin b cosh b)
+  //     - gamma b^3 (cos b sinh b + sin b cosh b) + alpha gamma b^4 (1 - cos b cosh b) = 0.
+  // A wrong sign of the rotary-inertia entry of the point mass's T (M jumps by J s^2 psi)
+  // would flip the sign of gamma and move every root.
+  const double L = 0.8, EI = 2.0, mu = 1.25;
+  for (const auto& [alpha, gamma] : {std::pair{0.0L, 0.5L}, std::pair{1.0L, 0.1L}, std::pair{0.3L, 0.02L}}) {
+    const double m = static_cast<double>(alpha) * mu * L;
+    const double J = static_cast<double>(gamma) * mu * L * L * L;
+    const Chain arm({Beam{L, EI, mu}, PointMass{m, J}}, Boundary::clamped, Boundary::free);
+    RootSearchOptions<double> options;
+    options.count = 20;
+    const auto found = find_eigenvalues(arm, options);
+    INFO("alpha " << static_cast<double>(alpha) << " gamma " << static_cast<double>(gamma) << ": " << found.message);
+    REQUIRE(found.certified);
+    auto f = [a = alpha, g = gamma](Real b) { return fe::cantilever_tip_body(b, a, g); };
+    const auto expected = flexarm_test::beam_spectrum(0, flexarm_test::positive_roots(f, 10), L, EI, mu, 20);
+    const double worst = worst_relative_error(found, expected);
+    INFO("worst relative error " << worst);
+    CHECK(worst <= kClosedFormTolerance);
+  }
+}

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief An independent finite-element model of a chain, to check the exact transfer-matrix core.
+///
+/// Nothing here uses the transfer matrices, the state [-w, psi, M, V] or its signs: only the
+/// physical parameters of the chain's elements are read. The model is the textbook one:
+///
+///  - nodes carry the deflection w and the rotation theta = dw/dz (the usual FE convention,
+///    the opposite sign of the transfer-matrix psi);
+///  - each beam is cut into equal Hermite-cubic Euler-Bernoulli elements with the consistent
+///    mass matrix (mu h / 420 [156 22h 54 -13h; ...]) and stiffness EI / h^3 [12 6h -12 6h; ...];
+///  - a point mass adds m to the w DOF and J to the theta DOF of its node;
+///  - a ground spring/damper adds k (to K) and c (to C) on the w DOF;
+///  - a rotary joint starts a new theta DOF after it, sharing w, and couples the two rotations
+///    by (k + kp) and (c + kv) times [1 -1; -1 1] (the feedback u = -(kp theta + kv theta_dot)
+///    acts as an added spring and damper);
+///  - a rigid link of length l is a kinematic constraint, w_right = w_left + l theta,
+///    theta_right = theta_left, imposed exactly by expressing the right station's DOFs as linear
+///    forms in the left's (no stiff element, so no ill-conditioning); a rigid body is
+///    link(e), mass (m, J about the centre), link(l - e);
+///  - clamped (w = theta = 0), pinned (w = 0), sliding (theta = 0) and free ends are linear
+///    constraints, eliminated with an orthonormal null-space basis.
+///
+/// The quadratic eigenproblem (s^2 M + s C + K) q = 0 is solved through the 2n x 2n first-order
+/// form A z = s B z, A = [0 I; -K -C], B = [I 0; 0 M], by the real QZ algorithm
+/// (Eigen::GeneralizedEigenSolver), which also copes with a singular M (a DOF without inertia
+/// gives infinite eigenvalues, discarded).
+///
+/// Discretisation error: for Hermite cubics with consistent mass the eigenvalue error is
+/// O(h^4) (omega^2 is overestimated by ~(beta h)^4 / 720 per element of length h), so halving
+/// the mesh should divide the error by ~16.
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <variant>
+#include <vector>
+
+#include "flexarm/chain/chain.hpp"
+
+namespace flexarm_test {
+
+template <class Scalar>
+struct FeMatrices {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  Matrix M, C, K;  ///< reduced: boundary conditions and rigid links eliminated
+  int raw_dofs = 0;
+};
+
+namespace fe_detail {
+
+template <class Scalar>
+using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+template <class Scalar>
+using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// w and theta at a station, as linear forms in the raw DOF vector (padded as DOFs are added).
+template <class Scalar>
+struct Station {
+  Vector<Scalar> w, theta;
+};
+
+enum class Target { mass, damping, stiffness };
+
+/// A local matrix acting on the linear forms `rows`: contributes rows^T local rows to a target.
+template <class Scalar>
+struct Term {
+  Target target;
+  std::vector<Vector<Scalar>> rows;
+  Matrix<Scalar> local;
+};
+
+template <class Scalar>
+Vector<Scalar> padded(const Vector<Scalar>& v, int n) {
+  Vector<Scalar> out = Vector<Scalar>::Zero(n);
+  out.head(v.size()) = v;
+  return out;
+}
+
+template <class Scalar>
+class Assembler {
+ public:
+  Vector<Scalar> new_dof() {
+    ++n_;
+    Vector<Scalar> v = Vector<Scalar>::Zero(n_);
+    v(n_ - 1) = 1;
+    return v;
+  }
+  void add(Target t, std::vector<Vector<Scalar>> rows, Matrix<Scalar> local) {
+    terms_.push_back({t, std::move(rows), std::move(local)});
+  }
+  void constrain(const Vector<Scalar>& form) { constraints_.push_back(form); }
+  int size() const { return n_; }
+
+  FeMatrices<Scalar> finish() const {
+    const int n = n_;
+    Matrix<Scalar> m = Matrix<Scalar>::Zero(n, n), c = m, k = m;
+    for (const auto& term : terms_) {
+      Matrix<Scalar> r(static_cast<int>(term.rows.size()), n);
+      for (std::size_t i = 0; i < term.rows.size(); ++i) r.row(static_cast<int>(i)) = padded(term.rows[i], n).transpose();
+      Matrix<Scalar>& target = term.target == Target::mass ? m : term.target == Target::damping ? c : k;
+      target += r.transpose() * term.local * r;
+    }
+    // null-space basis Z of the constraints G q = 0: the trailing columns of Q in G^T = Q R
+    Matrix<Scalar> z;
+    if (constraints_.empty()) {
+      z = Matrix<Scalar>::Identity(n, n);
+    } else {
+      Matrix<Scalar> gt(n, static_cast<int>(constraints_.size()));
+      for (std::size_t i = 0; i < constraints_.size(); ++i) gt.col(static_cast<int>(i)) = padded(constraints_[i], n);
+      Eigen::ColPivHouseholderQR<Matrix<Scalar>> qr(gt);
+      const int rank = static_cast<int>(qr.rank());
+      const Matrix<Scalar> q = qr.householderQ();
+      z = q.rightCols(n - rank);
+    }
+    FeMatrices<Scalar> out;
+    out.M = z.transpose() * m * z;
+    out.C = z.transpose() * c * z;
+    out.K = z.transpose() * k * z;
+    out.raw_dofs = n;
+    return out;
+  }
+
+ private:
+  int n_ = 0;
+  std::vector<Term<Scalar>> terms_;
+  std::vector<Vector<Scalar>> constraints_;
+};
+
+template <class Scalar>
+void apply_boundary(Assembler<Scalar>& a, const Station<Scalar>& st, flexarm::Boundary b) {
+  switch (b) {
+    case flexarm::Boundary::clamped:
+      a.constrain(st.w);
+      a.constrain(st.theta);
+      break;
+    case flexarm::Boundary::pinned: a.constrain(st.w); break;
+    case flexarm::Boundary::sliding: a.constrain(st.theta); break;
+    case flexarm::Boundary::free: break;
+  }
+}
+
+template <class Scalar>
+void rigid_link(Station<Scalar>& st, Scalar l, int n) {
+  st.w = padded(st.w, n) + l * padded(st.theta, n);
+}
+
+template <class Scalar>
+void point_mass(Assembler<Scalar>& a, const Station<Scalar>& st, Scalar m, Scalar j) {
+  if (m != 0) a.add(Target::mass, {st.w}, Matrix<Scalar>::Constant(1, 1, m));
+  if (j != 0) a.add(Target::mass, {st.theta}, Matrix<Scalar>::Constant(1, 1, j));
+}
+
+}  // namespace fe_detail
+
+/// Assembles M, C, K of `chain` with `elements_per_beam` Hermite elements in every beam.
+template <class Scalar>
+FeMatrices<Scalar> assemble_fe(const flexarm::BasicChain<Scalar>& chain, int elements_per_beam) {
+  using namespace fe_detail;
+  if (elements_per_beam < 1) throw std::invalid_argument("elements_per_beam must be >= 1");
+  Assembler<Scalar> a;
+  Station<Scalar> st{a.new_dof(), a.new_dof()};
+  auto size = [&]() { return a.size(); };
+  apply_boundary(a, st, chain.left());
+  for (const auto& e : chain.elements()) {
+    if (const auto* b = std::get_if<flexarm::BasicBeam<Scalar>>(&e)) {
+      const Scalar h = b->length / Scalar(elements_per_beam);
+      Matrix<Scalar> ke(4, 4), me(4, 4);
+      ke << 12, 6 * h, -12, 6 * h,  //
+          6 * h, 4 * h * h, -6 * h, 2 * h * h,  //
+          -12, -6 * h, 12, -6 * h,  //
+          6 * h, 2 * h * h, -6 * h, 4 * h * h;
+      ke *= b->EI / (h * h * h);
+      me << 156, 22 * h, 54, -13 * h,  //
+          22 * h, 4 * h * h, 13 * h, -3 * h * h,  //
+          54, 13 * h, 156, -22 * h,  //
+          -13 * h, -3 * h * h, -22 * h, 4 * h * h;
+      me *= b->mu * h / Scalar(420);
+      for (int i = 0; i < elements_per_beam; ++i) {
+        Station<Scalar> next{a.new_dof(), a.new_dof()};
+        a.add(Target::stiffness, {st.w, st.theta, next.w, next.theta}, ke);
+        a.add(Target::mass, {st.w, st.theta, next.w, next.theta}, me);
+        st = next;
+      }
+    } else if (const auto* j = std::get_if<flexarm::BasicRotaryJoint<Scalar>>(&e)) {
+      Vector<Scalar> theta_right = a.new_dof();
+      Matrix<Scalar> coupling(2, 2);
+      coupling << 1, -1, -1, 1;
+      const Scalar k = j->stiffness + j->position_gain, c = j->damping + j->velocity_gain;
+      if (k != 0) a.add(Target::stiffness, {st.theta, theta_right}, k * coupling);
+      if (c != 0) a.add(Target::damping, {st.theta, theta_right}, c * coupling);
+      st.theta = theta_right;
+    } else if (const auto* pm = std::get_if<flexarm::BasicPointMass<Scalar>>(&e)) {
+      point_mass(a, st, pm->mass, pm->inertia);
+    } else if (const auto* sp = std::get_if<flexarm::BasicTranslationalSpring<Scalar>>(&e)) {
+      if (sp->stiffness != 0) a.add(Target::stiffness, {st.w}, Matrix<Scalar>::Constant(1, 1, sp->stiffness));
+      if (sp->damping != 0) a.add(Target::damping, {st.w}, Matrix<Scalar>::Constant(1, 1, sp->damping));
+    } else if (const auto* l = std::get_if<flexarm::BasicRigidLink<Scalar>>(&e)) {
+      rigid_link(st, l->length, size());
+    } else if (const auto* rb = std::get_if<flexarm::BasicRigidBody<Scalar>>(&e)) {
+      rigid_link(st, rb->center_offset, size());
+      point_mass(a, st, rb->mass, rb->inertia);
+      rigid_link(st, rb->length - rb->center_offset, size());
+    } else {
+      throw std::logic_error("fe_model: unknown element type");
+    }
+  }
+  apply_boundary(a, st, chain.right());
+  return a.finish();
+}
+
+/// Eigenvalues s of (s^2 M + s C + K) q = 0, finite ones only, ordered by |s| and then by the
+/// imaginary part (the order of flexarm::RootSet).
+template <class Scalar>
+std::vector<std::complex<Scalar>> fe_eigenvalues(const FeMatrices<Scalar>& fe) {
+  using Matrix = fe_detail::Matrix<Scalar>;
+  const auto n = fe.M.rows();
+  Matrix a = Matrix::Zero(2 * n, 2 * n), b = Matrix::Zero(2 * n, 2 * n);
+  a.topRightCorner(n, n).setIdentity();
+  a.bottomLeftCorner(n, n) = -fe.K;
+  a.bottomRightCorner(n, n) = -fe.C;
+  b.topLeftCorner(n, n).setIdentity();
+  b.bottomRightCorner(n, n) = fe.M;
+  Eigen::GeneralizedEigenSolver<Matrix> solver(a, b, false);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge");
+  std::vector<std::complex<Scalar>> out;
+  for (Eigen::Index i = 0; i < 2 * n; ++i) {
+    const std::complex<Scalar> alpha = solver.alphas()(i);
+    const Scalar beta = solver.betas()(i);
+    // infinite eigenvalues (a DOF without inertia) have beta ~ 0: |s| beyond 1e-3 / eps is
+    // taken as infinite (no beam mode of a test model comes near)
+    if (!(std::abs(beta) > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon() * std::abs(alpha))) continue;
+    out.push_back(alpha / beta);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
+    return std::abs(x) != std::abs(y) ? std::abs(x) < std::abs(y) : x.imag() < y.imag();
+  });
+  return out;
+}
+
+}  // namespace flexarm_test
