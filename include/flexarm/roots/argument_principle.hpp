@@ -100,7 +100,8 @@ RootCount<Scalar> count_roots_in_disc(F&& f, Complex<Scalar> center, Scalar radi
   const Scalar turns = total / (Scalar(2) * pi);
   out.count = static_cast<int>(std::lround(static_cast<double>(turns)));
   // with conjugate symmetry f is real on the axis, so the half winding is a multiple of pi
-  out.reliable = abs(turns - Scalar(out.count)) < Scalar(0.1);
+  // a negative count is impossible for an analytic f: the contour was under-sampled
+  out.reliable = abs(turns - Scalar(out.count)) < Scalar(0.1) && out.count >= 0;
   return out;
 }
 

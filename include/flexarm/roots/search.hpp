@@ -191,6 +191,24 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     std::sort(all.begin(), all.end(), [](const C& a, const C& b) {
       return abs(a) != abs(b) ? abs(a) < abs(b) : a.imag() < b.imag();
     });
+    if (static_cast<int>(all.size()) <= options.count && g == Scalar(0) && !all.empty()) {
+      // a chain without beams has finitely many roots: certify all of them at once with a
+      // contour well beyond the largest
+      const Scalar radius = Scalar(4) * abs(all.back());
+      RootCountOptions<Scalar> count_options;
+      count_options.initial_samples = 64 + 16 * static_cast<int>(all.size());
+      const auto counted = count_roots_in_disc<Scalar>(raw, C(0), radius, true, count_options);
+      if (counted.reliable && counted.count == static_cast<int>(all.size())) {
+        out.radius = radius;
+        out.found_in_disc = out.counted_in_disc = counted.count;
+        out.certified = true;
+        out.status = Status::converged;
+        for (const C& r : all) out.roots.push_back({r, characteristic(chain, r).relative, 0});
+        out.message = "certified: the chain has " + std::to_string(all.size()) +
+                      " eigenvalues in all (no beams), found and counted in |s| < " + std::to_string(static_cast<double>(radius));
+        return out;
+      }
+    }
     if (static_cast<int>(all.size()) <= options.count) {
       phi_max *= Scalar(1.5);
       continue;
