@@ -4,10 +4,16 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <variant>
 
 #include "flexarm/chain/chain.hpp"
+#include "flexarm/detail/beam_functions.hpp"
 #include "flexarm/detail/compound.hpp"
+#include "flexarm/elements/beam.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm {
@@ -55,27 +61,77 @@ struct CharacteristicValue {
 
 /// D(s) by propagating the Plucker coordinates of the left end's admissible 2-plane through the
 /// compound of each element (detail/compound.hpp explains why this keeps full precision).
-/// Cost: one 6-vector update per element; beams use one complex sqrt and exps of (1 +- i) beta.
+/// Cost: one 6-vector update per element; beams use one square root of s, two real exps and
+/// two sincos (their growth is carried as log scales, never multiplied in), shared by
+/// consecutive identical beams.
+///
+/// The vector is renormalised only when its size leaves [m^(1/4), m^(-1/4)], m the smallest
+/// normal number (about 1e+-77 for double): one element changes it by far less than the
+/// remaining ~1e230 of headroom, and floating-point
+/// arithmetic is scale-invariant away from overflow and underflow, so skipping the intermediate
+/// divisions changes the result by rounding only. The final normalisation by the largest minor
+/// is the same as if it had been done after every element.
 template <class Scalar>
 CharacteristicValue<Scalar> characteristic(const BasicChain<Scalar>& chain, const Complex<Scalar>& s) {
   using std::abs;
   using std::log;
+  using std::sqrt;
   const auto left = unknown_states(chain.left());
   const auto right = constrained_states(chain.right());
+  const int out = detail::pair_index(right[0], right[1]);
   CompoundVector<Scalar> y = CompoundVector<Scalar>::Zero();
   y(detail::pair_index(left[0], left[1])) = Scalar(1);
   Scalar log_scale = 0;
-  for (const auto& e : chain.elements()) {
-    log_scale += apply_compound(e, s, y);
+  // the slow path of the original per-element normalisation: exact max |y_p|, early exit on a
+  // zero or non-finite vector; returns false on early exit
+  auto normalise = [&](CharacteristicValue<Scalar>& early) {
     const Scalar norm = y.cwiseAbs().maxCoeff();
     if (!(norm > Scalar(0)) || !std::isfinite(static_cast<double>(norm))) {
-      return {{y(detail::pair_index(right[0], right[1])), log_scale}, Scalar(norm > Scalar(0) ? 1 : 0)};
+      early = {{y(out), log_scale}, Scalar(norm > Scalar(0) ? 1 : 0)};
+      return false;
     }
     y /= norm;
     log_scale += log(norm);
+    return true;
+  };
+  // [min^(1/4), min^(-1/4)] of the type: about 1e+-77 for double
+  const Scalar lo = sqrt(sqrt(std::numeric_limits<Scalar>::min())), hi = Scalar(1) / lo;
+  CharacteristicValue<Scalar> early;
+  // identical beams (a uniform arm split at joints or masses) share the factors of their
+  // compound: the square root, exps and sincos of beta are computed once per s
+  const BasicBeam<Scalar>* last_beam = nullptr;
+  std::optional<detail::BeamCompound<Scalar>> last_compound;  // empty: the series branch
+  for (const auto& e : chain.elements()) {
+    if (const auto* beam = std::get_if<BasicBeam<Scalar>>(&e)) {
+      if (!last_beam || beam->length != last_beam->length || beam->EI != last_beam->EI || beam->mu != last_beam->mu) {
+        last_beam = beam;
+        if (beam->uses_series(s))
+          last_compound.reset();
+        else
+          last_compound.emplace(beam->beta(s), beam->length, beam->EI);  // = compound_factors(s)
+      }
+      if (!last_compound) {
+        log_scale += beam->apply_compound(s, y);
+      } else {
+        last_compound->apply(y);
+        log_scale += last_compound->rho;
+      }
+    } else {
+      log_scale += apply_compound(e, s, y);
+    }
+    // sum of |Re| + |Im|: within a factor 12 of max |y_p|, and inf or NaN if any part is
+    Scalar size = 0;
+    for (int p = 0; p < 6; ++p) size += abs(y(p).real()) + abs(y(p).imag());
+    if (!(size >= lo && size <= hi) && !normalise(early)) return early;
   }
-  const Complex<Scalar> d = y(detail::pair_index(right[0], right[1]));
-  return {{d, log_scale}, abs(d)};
+  // max |y_p| from the largest squared modulus: lo <= size <= hi keeps the squares in range
+  Scalar largest = 0;
+  for (int p = 0; p < 6; ++p) largest = std::max(largest, y(p).real() * y(p).real() + y(p).imag() * y(p).imag());
+  const Scalar norm = sqrt(largest);
+  const Complex<Scalar> d = y(out) / norm;
+  // |d| <= 1; its square is exact enough unless it underflows (then hypot)
+  const Scalar d2 = d.real() * d.real() + d.imag() * d.imag();
+  return {{d, log_scale + log(norm)}, d2 > Scalar(1e-280) ? sqrt(d2) : abs(d)};
 }
 
 }  // namespace flexarm

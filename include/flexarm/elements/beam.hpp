@@ -33,9 +33,14 @@ struct BasicBeam {
 
   /// beta of a piece of this beam of length x.
   Complex<Scalar> beta_of(const Complex<Scalar>& s, Scalar x) const {
-    using std::pow;
+    return x * wavenumber_scale() * detail::sqrt_minus_i(s);
+  }
+
+  /// (mu/EI)^(1/4), so that beta = L (mu/EI)^(1/4) sqrt(-i s). Two square roots: a quarter
+  /// of the cost of pow, and as exact (each root is correctly rounded).
+  Scalar wavenumber_scale() const {
     using std::sqrt;
-    return x * pow(mu / EI, Scalar(0.25)) * sqrt(Complex<Scalar>(0, -1) * s);
+    return sqrt(sqrt(mu / EI));
   }
 
   /// T(s) of a piece of this beam of length x (default: the whole beam), eq. of sec. 3.2.
@@ -64,34 +69,58 @@ struct BasicBeam {
   /// products of cosh-sized terms: T = Q E Q^{-1} with E = expm(beta Pi) circulant and
   /// Q = diag(1, kappa, EI kappa^2, EI kappa^3), kappa = beta / L, so
   ///   C2(T) = C2(Q) W diag(exp(sigma_p beta)) W^{-1} C2(Q)^{-1}
-  /// (see CirculantCompoundBasis); the factor exp(rho), rho = |Re beta| + |Im beta| = the
-  /// largest Re(sigma_p beta), is returned as a log scale instead of being multiplied in.
-  /// Small |beta| uses the power series (Q^{-1} would divide by powers of beta there).
+  /// (see CirculantCompoundBasis; detail::BeamCompound evaluates it with W, W^{-1} written out,
+  /// from one square root, two real exps and two sincos); the factor exp(rho),
+  /// rho = |Re beta| + |Im beta| = the largest Re(sigma_p beta), is returned as a log scale
+  /// instead of being multiplied in. Small |beta| uses the power series (Q^{-1} would divide by
+  /// powers of beta there).
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    using std::abs;
-    using std::exp;
-    const Complex<Scalar> b = beta(s);
-    if (abs(b) < NumericTraits<Scalar>::series_beta_limit()) {
-      y = detail::compound2(transfer_matrix(s)) * y;
+    if (uses_series(s)) {
+      apply_series_compound(s, y);
       return Scalar(0);
     }
-    const auto& basis = detail::CirculantCompoundBasis<Scalar>::instance();
-    const Complex<Scalar> kappa = b / length;
-    const std::array<Complex<Scalar>, 4> q{Complex<Scalar>(1), kappa, EI * kappa * kappa,
-                                           EI * kappa * kappa * kappa};
-    std::array<Complex<Scalar>, 6> qq;
-    for (int p = 0; p < 6; ++p) {
-      const auto [i, j] = detail::kPairs[static_cast<std::size_t>(p)];
-      qq[static_cast<std::size_t>(p)] = q[static_cast<std::size_t>(i)] * q[static_cast<std::size_t>(j)];
-    }
-    CompoundVector<Scalar> z;
-    for (int p = 0; p < 6; ++p) z(p) = y(p) / qq[static_cast<std::size_t>(p)];
-    z = basis.W_inv * z;
-    const Scalar rho = abs(b.real()) + abs(b.imag());
-    for (int p = 0; p < 6; ++p) z(p) *= exp(basis.sigma[static_cast<std::size_t>(p)] * b - rho);
-    y = basis.W * z;
-    for (int p = 0; p < 6; ++p) y(p) *= qq[static_cast<std::size_t>(p)];
-    return rho;
+    const detail::BeamCompound<Scalar> compound = compound_factors(s);
+    compound.apply(y);
+    return compound.rho;
+  }
+
+  /// y <- C2(T(s)) y from the power series (small |beta|). T = D E D^{-1} with
+  /// D = diag(1, 1/L, 1/a, 1/(a L)), a = L^2/EI, and E the "beta^4-circulant" of C0..C3
+  /// (piece_transfer_matrix), so C2(T) y = C2(D) C2(E) C2(D)^{-1} y: real scalings around the
+  /// compound of E, applied as E Y E^T.
+  void apply_series_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
+    using C = Complex<Scalar>;
+    const Scalar x = length, a = x * x / EI;
+    const C b4 = -s * s * (x * x * x * x * mu / EI);
+    const auto c = detail::beam_functions_series(b4);
+    const C l1 = b4 * c[1], l2 = b4 * c[2], l3 = b4 * c[3];
+    TransferMatrix<Scalar> e;
+    e << c[0], c[1], c[2], c[3],  //
+        l3, c[0], c[1], c[2],     //
+        l2, l3, c[0], c[1],       //
+        l1, l2, l3, c[0];
+    // C2(D)^{-1} over the pairs (0,1) (0,2) (0,3) (1,2) (1,3) (2,3), and C2(D)
+    const Scalar ax = a * x;
+    const Scalar down[6] = {x, a, ax, ax, ax * x, ax * a};
+    for (int p = 0; p < 6; ++p) y(p) *= down[p];
+    detail::apply_compound2(e, y);
+    const Scalar ix = Scalar(1) / x, ia = Scalar(1) / a, iax = ix * ia;
+    const Scalar up[6] = {ix, ia, iax, iax, iax * ix, iax * ia};
+    for (int p = 0; p < 6; ++p) y(p) *= up[p];
+  }
+
+  /// Whether apply_compound takes the power series at s: |beta| < series_beta_limit, tested as
+  /// |beta|^4 = L^4 (mu/EI) |s|^2 (no root, no hypot).
+  bool uses_series(const Complex<Scalar>& s) const {
+    const Scalar limit = NumericTraits<Scalar>::series_beta_limit();
+    const Scalar l2 = length * length;
+    return l2 * l2 * (mu / EI) * (s.real() * s.real() + s.imag() * s.imag()) < limit * limit * limit * limit;
+  }
+
+  /// The factors of the exponential form of the compound at s (where !uses_series(s)); they
+  /// depend on (L, EI, mu) and s only, so identical beams of a chain can share them.
+  detail::BeamCompound<Scalar> compound_factors(const Complex<Scalar>& s) const {
+    return detail::BeamCompound<Scalar>(beta(s), length, EI);
   }
 };
 

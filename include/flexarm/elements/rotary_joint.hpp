@@ -5,7 +5,6 @@
 
 #include <string>
 
-#include "flexarm/detail/compound.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
 
@@ -50,13 +49,20 @@ struct BasicRotaryJoint {
 
   /// y <- k_eff(s) C2(T(s)) y = (k_eff I + N) y, N = C2(I + E_{psi,M}) - I (rank-one T - I
   /// makes C2 linear in 1/k_eff). Returns the log scale (always 0).
+  /// N has two entries, both 1: N[(0,1),(0,2)] (the minor of rows -w, psi over columns -w, M) and
+  /// N[(1,3),(2,3)]; written out, the update is six scalings and two additions.
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    static const Compound<Scalar> n = [] {
-      TransferMatrix<Scalar> t = TransferMatrix<Scalar>::Identity();
-      t(kPsi, kMoment) = Scalar(1);
-      return Compound<Scalar>(detail::compound2(t) - Compound<Scalar>::Identity());
-    }();
-    y = effective_stiffness(s) * y + n * y;
+    const Complex<Scalar> k = effective_stiffness(s);
+    const Scalar kr = k.real(), ki = k.imag();
+    const Complex<Scalar> y1 = y(1), y5 = y(5);
+    if (ki == Scalar(0)) {  // no damping: a real scaling, the same values as the complex one
+      for (int p = 0; p < 6; ++p) y(p) *= kr;
+    } else {
+      for (int p = 0; p < 6; ++p)
+        y(p) = Complex<Scalar>(kr * y(p).real() - ki * y(p).imag(), kr * y(p).imag() + ki * y(p).real());
+    }
+    y(0) += y1;
+    y(4) += y5;
     return Scalar(0);
   }
 };

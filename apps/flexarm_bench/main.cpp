@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief flexarm_bench: the cost of the characteristic function and of the eigenvalue search,
+/// stable compound formulation (sec. 3.2) against the plain 4x4 product.
+///
+/// Prints one figure per line, `name: value unit`, each the median over repeated samples (the
+/// repeat count is chosen so that a figure takes about 0.3 s; --quick: about 0.03 s, for CI
+/// smoke runs); --json prints the same figures as one JSON object
+/// {"name": {"value": v, "unit": "u"}, ...}.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "flexarm/chain/characteristic.hpp"
+#include "flexarm/roots/search.hpp"
+
+namespace {
+
+using flexarm::complex;
+using Clock = std::chrono::steady_clock;
+
+/// Keeps a value alive (and its computation) without a store the compiler could drop.
+template <class T>
+inline void do_not_optimize(const T& value) {
+#if defined(__GNUC__) || defined(__clang__)
+  asm volatile("" : : "g"(&value) : "memory");
+#else
+  static volatile const void* sink;
+  sink = &value;
+#endif
+}
+
+/// Hides a value's origin from the optimiser, so a loop cannot be hoisted or constant-folded.
+template <class T>
+inline void launder(T& value) {
+#if defined(__GNUC__) || defined(__clang__)
+  asm volatile("" : "+m"(value) : : "memory");
+#else
+  static volatile T sink;
+  sink = value;
+  value = sink;
+#endif
+}
+
+struct Figure {
+  std::string name;
+  double value;
+  std::string unit;
+};
+
+struct Settings {
+  double seconds_per_figure = 0.3;
+  int samples = 15;
+};
+
+/// Median seconds of one call of `run`: `samples` samples, each timing a batch of calls sized
+/// so that all samples together take about seconds_per_figure (at least one call per sample).
+double median_seconds(const Settings& settings, const std::function<void()>& run) {
+  // calibrate: double the batch until it takes 10 ms or the figure's share of a sample
+  const double per_sample = settings.seconds_per_figure / settings.samples;
+  long batch = 1;
+  double t = 0;
+  for (;;) {
+    const auto start = Clock::now();
+    for (long i = 0; i < batch; ++i) run();
+    t = std::chrono::duration<double>(Clock::now() - start).count();
+    if (t >= std::min(0.01, per_sample) || batch >= (1L << 30)) break;
+    batch *= 2;
+  }
+  batch = std::max(1L, static_cast<long>(static_cast<double>(batch) * per_sample / std::max(t, 1e-9)));
+  std::vector<double> times;
+  for (int k = 0; k < settings.samples; ++k) {
+    const auto start = Clock::now();
+    for (long i = 0; i < batch; ++i) run();
+    times.push_back(std::chrono::duration<double>(Clock::now() - start).count() / static_cast<double>(batch));
+  }
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  return times[times.size() / 2];
+}
+
+/// n points s = omega (-damping + i), omega log-spaced in [omega_min, omega_max]: mostly just off
+/// the imaginary axis (where a search evaluates), every fourth well off it. For the Fig. 4-1 chain
+/// omega in [5, 1500] spans its first 10 modes with |beta| of each beam from about 1 to 20 (the
+/// exponential branch, as in nearly all evaluations of a search).
+std::vector<complex> sample_points(double omega_min, double omega_max, int n) {
+  std::vector<complex> s;
+  for (int k = 0; k < n; ++k) {
+    const double omega = omega_min * std::pow(omega_max / omega_min, (k + 0.5) / n);
+    const double damping = (k % 4 == 3) ? 0.3 : 1e-3;  // every fourth point well off the axis
+    s.emplace_back(-damping * omega, omega);
+  }
+  return s;
+}
+
+/// Roots of `found` within `tolerance` relative of some root of `reference`.
+int agreeing_roots(const flexarm::RootSet<double>& found, const flexarm::RootSet<double>& reference,
+                   double tolerance) {
+  int n = 0;
+  for (const auto& r : found.roots) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& q : reference.roots)
+      best = std::min(best, std::abs(r.value - q.value) / std::max(std::abs(q.value), 1e-300));
+    if (best <= tolerance) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace flexarm;
+  Settings settings;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--json") == 0) {
+      json = true;
+    } else if (std::strcmp(argv[i], "--quick") == 0) {
+      settings.seconds_per_figure = 0.03;
+      settings.samples = 5;
+    } else {
+      std::fprintf(stderr, "usage: %s [--quick] [--json]\n", argv[0]);
+      return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
+    }
+  }
+  std::vector<Figure> figures;
+  auto add = [&](std::string name, double value, std::string unit) {
+    figures.push_back({std::move(name), value, std::move(unit)});
+  };
+
+  // ---- one evaluation of the characteristic function of the Fig. 4-1 chain
+  const Chain fig41({Beam{0.5, 1, 1}, RotaryJoint{1e-6, 0, 0, 0, true}, Beam{0.5, 1, 1}}, Boundary::clamped,
+                    Boundary::free);
+  const auto elements = static_cast<double>(fig41.size());
+  const std::vector<complex> points = sample_points(5.0, 1500.0, 64);
+  std::size_t next = 0;
+  const double stable_ns = 1e9 * median_seconds(settings, [&] {
+    complex s = points[next];
+    next = (next + 1) % points.size();
+    launder(s);
+    const auto v = characteristic(fig41, s);
+    do_not_optimize(v);
+  });
+  const double plain_ns = 1e9 * median_seconds(settings, [&] {
+    complex s = points[next];
+    next = (next + 1) % points.size();
+    launder(s);
+    const auto v = plain_determinant(fig41, s);
+    do_not_optimize(v);
+  });
+  // small |s| (|beta| < 1 in both beams): the power-series branch, a few % of a search's points
+  const std::vector<complex> small_points = sample_points(0.01, 3.0, 64);
+  const double small_ns = 1e9 * median_seconds(settings, [&] {
+    complex s = small_points[next];
+    next = (next + 1) % small_points.size();
+    launder(s);
+    const auto v = characteristic(fig41, s);
+    do_not_optimize(v);
+  });
+  add("characteristic_fig41", stable_ns, "ns");
+  add("characteristic_fig41_per_element", stable_ns / elements, "ns/element");
+  add("characteristic_fig41_series_branch", small_ns, "ns");
+  add("plain_determinant_fig41", plain_ns, "ns");
+  add("plain_determinant_fig41_per_element", plain_ns / elements, "ns/element");
+  add("characteristic_to_plain_ratio", stable_ns / plain_ns, "x");
+
+  // ---- eigenvalue searches, stable and plain
+  // "N eigenvalues" are N modes, i.e. 2N roots counted with their conjugates (the convention of
+  // tests/roots/search.test.cpp); Muller stops at 1e-13 relative (MullerOptions), i.e. 1e-12.
+  const Chain cantilever({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
+  struct Search {
+    std::string name;
+    const Chain* chain;
+    int modes;
+  };
+  const Search searches[] = {{"search_fig41_10", &fig41, 10}, {"search_beam_100", &cantilever, 100}};
+  for (const auto& search : searches) {
+    RootSearchOptions<double> options;
+    options.count = 2 * search.modes;
+    const Chain& chain = *search.chain;
+    auto plain = [&chain](const complex& s) { return ScaledComplex<double>{plain_determinant(chain, s), 0.0}; };
+
+    RootSet<double> stable_roots, plain_roots;
+    // a search takes milliseconds: fewer, longer samples
+    Settings search_settings = settings;
+    search_settings.samples = std::max(3, settings.samples / 2);
+    const double stable_us = 1e6 * median_seconds(search_settings, [&] {
+      stable_roots = find_eigenvalues(chain, options);
+      do_not_optimize(stable_roots);
+    });
+    const double plain_us = 1e6 * median_seconds(search_settings, [&] {
+      plain_roots = find_eigenvalues_of(chain, plain, options);
+      do_not_optimize(plain_roots);
+    });
+    // where the search spends its time: replay the points it evaluates
+    std::vector<complex> evaluated;
+    const auto replayed = find_eigenvalues_of(
+        chain,
+        [&](const complex& s) {
+          evaluated.push_back(s);
+          return characteristic(chain, s).value;
+        },
+        options);
+    int on_contour = 0, series = 0;
+    for (const complex& s : evaluated) {
+      if (std::abs(std::abs(s) - replayed.radius) <= 1e-9 * replayed.radius) ++on_contour;
+      for (const auto& e : chain.elements())
+        if (const auto* b = std::get_if<Beam>(&e))
+          if (std::abs(b->beta(s)) < NumericTraits<double>::series_beta_limit()) {
+            ++series;
+            break;
+          }
+    }
+    const double evaluating_us = 1e6 * median_seconds(search_settings, [&] {
+      for (const complex& s : evaluated) {
+        const auto v = characteristic(chain, s);
+        do_not_optimize(v);
+      }
+    });
+    const double found = static_cast<double>(stable_roots.roots.size());
+    const double evaluations = static_cast<double>(stable_roots.evaluations);
+    add(search.name, stable_us, "us");
+    add(search.name + "_certified", stable_roots.certified ? 1 : 0, "bool");
+    add(search.name + "_evaluations", evaluations, "evaluations");
+    add(search.name + "_evaluations_per_root", evaluations / std::max(found, 1.0), "evaluations/root");
+    add(search.name + "_contour_evaluations", on_contour, "evaluations");
+    add(search.name + "_series_branch_evaluations", series, "evaluations");
+    add(search.name + "_characteristic_time", evaluating_us, "us");
+    add(search.name + "_characteristic_share", 100.0 * evaluating_us / stable_us, "%");
+    add(search.name + "_plain", plain_us, "us");
+    add(search.name + "_plain_certified", plain_roots.certified ? 1 : 0, "bool");
+    add(search.name + "_stable_to_plain_ratio", stable_us / plain_us, "x");
+    add(search.name + "_plain_roots_found", static_cast<double>(plain_roots.roots.size()), "roots");
+    add(search.name + "_plain_roots_within_1e-10", agreeing_roots(plain_roots, stable_roots, 1e-10), "roots");
+  }
+
+  if (json) {
+    std::printf("{\n");
+    for (std::size_t i = 0; i < figures.size(); ++i)
+      std::printf("  \"%s\": {\"value\": %.6g, \"unit\": \"%s\"}%s\n", figures[i].name.c_str(), figures[i].value,
+                  figures[i].unit.c_str(), i + 1 < figures.size() ? "," : "");
+    std::printf("}\n");
+  } else {
+    for (const auto& f : figures) std::printf("%s: %.6g %s\n", f.name.c_str(), f.value, f.unit.c_str());
+  }
+  return 0;
+}
