@@ -11,6 +11,7 @@ option(FLEXARM_BUILD_TESTS "Build the C++ tests" ${FLEXARM_TOP_LEVEL})
 option(FLEXARM_BUILD_APPS "Build flexarm_design and the benchmarks" ${FLEXARM_TOP_LEVEL})
 option(FLEXARM_BUILD_PYTHON "Build the pyflexarm extension" OFF)
 option(FLEXARM_WERROR "Treat warnings in flexarm's own targets as errors" OFF)
+option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 set(FLEXARM_SANITIZE "" CACHE STRING "Sanitizers for flexarm's own targets, e.g. address,undefined")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -52,6 +53,10 @@ endif()
 if(FLEXARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(FLEXARM_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(FLEXARM_BUILD_PYTHON)
