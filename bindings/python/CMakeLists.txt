@@ -1,0 +1,45 @@
+# pyflexarm._core: one extension module over the header-only core and flexarm::io.
+# Built by `pip install .` (scikit-build-core, see pyproject.toml) or by any CMake build with
+# -DFLEXARM_BUILD_PYTHON=ON.
+
+# pybind11_add_module adds -flto in Release unless this is set: it doubles the link time of an
+# Eigen-heavy module for no measurable gain in the bindings' cost, so it is off unless asked for.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
+
+find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  # pybind11 from pip installs its CMake config inside the Python package
+  execute_process(
+    COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
+    OUTPUT_VARIABLE FLEXARM_PYBIND11_DIR
+    OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE FLEXARM_PYBIND11_RESULT)
+  if(NOT FLEXARM_PYBIND11_RESULT EQUAL 0)
+    message(FATAL_ERROR "pybind11 not found: pip install pybind11 (or set pybind11_DIR)")
+  endif()
+  find_package(pybind11 2.10 CONFIG REQUIRED PATHS "${FLEXARM_PYBIND11_DIR}" NO_DEFAULT_PATH)
+endif()
+
+# one bind_<area>.cpp per area of the library, so that -j2 compiles them in parallel
+pybind11_add_module(_core MODULE
+  module.cpp
+  bind_core.cpp
+  bind_elements.cpp
+  bind_chain.cpp
+  bind_roots.cpp
+  bind_response.cpp
+  bind_modes.cpp
+  bind_modal.cpp
+  bind_control.cpp
+  bind_design.cpp
+  bind_io.cpp)
+target_link_libraries(_core PRIVATE flexarm::flexarm flexarm::io)
+target_compile_definitions(_core PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
+flexarm_project_warnings(_core)
+
+# The wheel holds the package (bindings/python/pyflexarm, see pyproject.toml) and this module
+# next to its __init__.py; the component keeps the C++ headers and libraries out of the wheel.
+install(TARGETS _core LIBRARY DESTINATION pyflexarm COMPONENT python)

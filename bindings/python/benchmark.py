@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""The cost of calling flexarm from Python, against the same work in C++.
+
+Prints one figure per line, ``name: value unit`` (each the median over repeated samples), or
+with --json one JSON object ``{"name": {"value": v, "unit": "u"}, ...}`` like flexarm_bench.
+
+  g_vectorised_*        G(s) of the Fig. 4-1 arm at 10 000 points of s = j*omega, one call
+                        (the loop runs in C++ with the GIL released)
+  g_python_loop_*       the same 10 000 points, one Python call each
+  g_call_overhead       what a Python call adds to one G(s) evaluation
+  characteristic_*      one evaluation of D(s) from Python, and flexarm_bench's C++ figure
+  search_fig41_10*      the eigenvalue search of flexarm_bench (10 modes), Python and C++
+  design_*              one design run (Table 4-1, case 2), from Python and by the CLI process
+
+The C++ figures come from flexarm_bench ($FLEXARM_BENCH, or build/release/apps/flexarm_bench/
+flexarm_bench) and flexarm_design ($FLEXARM_DESIGN, or build/release/apps/flexarm_design)
+when they exist; without them only the Python figures are printed.
+
+usage: python bindings/python/benchmark.py [--quick] [--json] [--points N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+# this script sits next to the package's sources (bindings/python/pyflexarm, without the built
+# _core): drop its directory from the path so that the installed package is imported
+_HERE = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
+
+import pyflexarm as fa  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def median_seconds(work: Callable[[], object], samples: int, min_seconds: float) -> float:
+    """Median over `samples` of the time per call, each sample repeating the call for at least
+    `min_seconds` (so that short calls are not dominated by the clock)."""
+    times = []
+    for _ in range(samples):
+        repeats = 0
+        start = time.perf_counter()
+        while True:
+            work()
+            repeats += 1
+            elapsed = time.perf_counter() - start
+            if elapsed >= min_seconds:
+                break
+        times.append(elapsed / repeats)
+    return statistics.median(times)
+
+
+def find_binary(env: str, *relative: str) -> Path | None:
+    value = os.environ.get(env)
+    candidates = [Path(value)] if value else [ROOT / r for r in relative]
+    return next((p for p in candidates if p.is_file()), None)
+
+
+def current_cli(cli: Path) -> bool:
+    """Whether `cli` is a flexarm_design of this version (not a stale or partial build)."""
+    try:
+        done = subprocess.run([str(cli), "--version"], capture_output=True, text=True, timeout=60, check=False)
+    except OSError:
+        return False
+    return done.stdout.split() == ["flexarm_design", fa.__version__]
+
+
+def cpp_bench_figures(quick: bool) -> dict[str, dict]:
+    bench = find_binary("FLEXARM_BENCH", "build/release/apps/flexarm_bench/flexarm_bench")
+    if bench is None:
+        return {}
+    args = [str(bench), "--json"] + (["--quick"] if quick else [])
+    done = subprocess.run(args, capture_output=True, text=True, timeout=1200, check=False)
+    return json.loads(done.stdout) if done.returncode == 0 else {}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description="Python-call overhead of pyflexarm")
+    parser.add_argument("--quick", action="store_true", help="fewer, shorter samples (a smoke run)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--points", type=int, default=10_000, help="points of s for G(s) (default 10000)")
+    args = parser.parse_args(argv)
+    samples, min_seconds = (3, 0.02) if args.quick else (7, 0.3)
+
+    figures: list[tuple[str, float, str]] = []
+
+    def add(name: str, value: float, unit: str) -> None:
+        figures.append((name, value, unit))
+
+    # ---- G(s) of the Fig. 4-1 arm (joint angle and rate per joint torque), s = j omega
+    fig41 = fa.Chain([fa.Beam(0.5, 1, 1), fa.RotaryJoint(1e-6, 0, 0, 0, True), fa.Beam(0.5, 1, 1)], "clamped", "free")
+    sensors = [fa.Sensor("joint_angle", 1), fa.Sensor("joint_rate", 1)]
+    actuators = [fa.Actuator("joint_torque", 1)]
+    n = args.points
+    # log-spaced from 0.01 to 1000 rad/s, nudged off the (undamped) eigenvalues
+    s = 1j * np.logspace(-2, 3, n) * (1 + 1e-7)
+    points = list(s)
+
+    vectorised = median_seconds(lambda: fa.transfer_function(fig41, sensors, actuators, s), samples, min_seconds)
+
+    def python_loop() -> None:
+        for sk in points:
+            fa.transfer_function(fig41, sensors, actuators, sk)
+
+    loop = median_seconds(python_loop, samples, min_seconds)
+    one = median_seconds(lambda: fa.transfer_function(fig41, sensors, actuators, points[n // 2]), samples, min_seconds)
+    add(f"g_vectorised_{n}_points", 1e3 * vectorised, "ms")
+    add("g_vectorised_per_point", 1e6 * vectorised / n, "us")
+    add(f"g_python_loop_{n}_calls", 1e3 * loop, "ms")
+    add("g_python_loop_per_call", 1e6 * loop / n, "us")
+    add("g_call_overhead", 1e6 * (loop - vectorised) / n, "us")
+    add("g_call_overhead_share", 100 * (loop - vectorised) / loop, "%")
+    add("g_single_call", 1e6 * one, "us")
+
+    # ---- one characteristic function evaluation and the eigenvalue search, as flexarm_bench
+    ws = np.logspace(np.log10(5.0), np.log10(1500.0), 64)
+    sample = [complex(-0.01 * w, w) for w in ws]
+    index = [0]
+
+    def characteristic() -> None:
+        index[0] = (index[0] + 1) % len(sample)
+        fa.characteristic(fig41, sample[index[0]])
+
+    py_characteristic = median_seconds(characteristic, samples, min_seconds)
+    add("characteristic_fig41_python", 1e9 * py_characteristic, "ns")
+    search = fa.RootSearchOptions(count=20)  # 10 modes with their conjugates
+    py_search = median_seconds(lambda: fa.find_eigenvalues(fig41, search), max(3, samples // 2), min_seconds)
+    add("search_fig41_10_python", 1e6 * py_search, "us")
+
+    cpp = cpp_bench_figures(args.quick)
+    if "characteristic_fig41" in cpp:
+        cpp_ns = cpp["characteristic_fig41"]["value"]
+        add("characteristic_fig41_cpp", cpp_ns, "ns")
+        add("characteristic_fig41_call_overhead", 1e9 * py_characteristic - cpp_ns, "ns")
+    if "search_fig41_10" in cpp:
+        cpp_us = cpp["search_fig41_10"]["value"]
+        add("search_fig41_10_cpp", cpp_us, "us")
+        add("search_fig41_10_python_to_cpp", 1e6 * py_search / cpp_us, "x")
+
+    # ---- one design run (Table 4-1, case 2: 5 iterations)
+    spec_file = ROOT / "examples" / "specs" / "case2_flexible.json"
+    if spec_file.exists():
+        spec = fa.load_spec(spec_file)
+        design_samples = 3 if args.quick else 5
+        py_design = median_seconds(
+            lambda: fa.design(spec.chain, spec.sensors, spec.actuators, spec.design), design_samples, 0.0
+        )
+        add("design_case2_python", 1e3 * py_design, "ms")
+        cli = find_binary(
+            "FLEXARM_DESIGN", "build/release/apps/flexarm_design", "build/release/apps/flexarm_design/flexarm_design"
+        )
+        if cli is not None and current_cli(cli):
+
+            def run_cli() -> None:
+                subprocess.run([str(cli), "design", str(spec_file), "--quiet"], capture_output=True, check=False)
+
+            cli_design = median_seconds(run_cli, design_samples, 0.0)
+            # the process: start-up, spec parsing, the same loop, the JSON report
+            add("design_case2_cli_process", 1e3 * cli_design, "ms")
+            add("design_case2_python_to_cli", py_design / cli_design, "x")
+
+    if args.json:
+        print(json.dumps({name: {"value": float(f"{v:.6g}"), "unit": u} for name, v, u in figures}, indent=2))
+    else:
+        for name, value, unit in figures:
+            print(f"{name}: {value:.6g} {unit}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief Bindings of control/pole_placement.hpp: Ackermann (one input) and KNV (several).
+#include "bindings.hpp"
+#include "flexarm/control/pole_placement.hpp"
+
+namespace flexarm::python {
+
+void bind_control(py::module_& m) {
+  using py::arg;
+  using Options = PolePlacementOptions<double>;
+  using Placement = PolePlacement<double>;
+
+  py::class_<Options>(m, "PolePlacementOptions", R"doc(
+Options of `place_poles`.
+
+Parameters
+----------
+condition_warning : float
+    Above this condition number the gains come with a warning (dimensionless; default 1e8).
+max_sweeps : int
+    KNV sweeps over the eigenvectors (several inputs).
+sweep_tolerance : float
+    Relative change of cond(X) below which the sweeps stop (dimensionless).
+)doc")
+      .def(py::init([](double condition_warning, int max_sweeps, double sweep_tolerance) {
+             return Options{condition_warning, max_sweeps, sweep_tolerance};
+           }),
+           arg("condition_warning") = Options{}.condition_warning, arg("max_sweeps") = Options{}.max_sweeps,
+           arg("sweep_tolerance") = Options{}.sweep_tolerance)
+      .def_readwrite("condition_warning", &Options::condition_warning, "condition number that triggers a warning")
+      .def_readwrite("max_sweeps", &Options::max_sweeps, "KNV sweeps")
+      .def_readwrite("sweep_tolerance", &Options::sweep_tolerance, "KNV stopping tolerance");
+
+  py::class_<Placement>(m, "PolePlacement", R"doc(
+The result of `place_poles`: gains K with ``u = -K x``, so that ``eig(A - B K)`` are the poles.
+(The paper writes ``u = k' x``; its k is -K.)
+)doc")
+      .def_readonly("K", &Placement::K, "m x n complex gain matrix (real to rounding for real data)")
+      .def_readonly("condition", &Placement::condition,
+                    "one input: cond of [b, Ab, ...]; several: cond of the eigenvector matrix X (dimensionless)")
+      .def_readonly("status", &Placement::status, "Status.converged unless the placement failed")
+      .def_readonly("iterations", &Placement::iterations, "KNV sweeps (1 for Ackermann)")
+      .def_readonly("warning", &Placement::warning, "set when the result should not be trusted")
+      .def("__repr__", [](const Placement& p) {
+        return "PolePlacement(status=" + std::string(to_string(p.status)) + ", condition=" + repr_double(p.condition) +
+               (p.warning.empty() ? "" : ", warning=" + py::repr(py::str(p.warning)).cast<std::string>()) + ")";
+      });
+
+  m.def(
+      "place_poles",
+      [](const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, const std::vector<complex>& poles, const Options& options) {
+        return place_poles<double>(a, b, poles, options);
+      },
+      arg("A"), arg("B"), arg("poles"), arg("options") = Options{}, py::call_guard<py::gil_scoped_release>(), R"doc(
+State-feedback pole placement (sec. 4.2): K such that ``eig(A - B K) = poles``, ``u = -K x``.
+
+One input: Ackermann's (Bass-Gura) formula. Several inputs: Kautsky-Nichols-Van Dooren robust
+eigenvector assignment (method 0). Real A, B with conjugate-closed poles give a real K (to
+rounding).
+
+Parameters
+----------
+A : array_like
+    n x n system matrix, real or complex (1/time).
+B : array_like
+    n x m input matrix, 1 <= m <= n.
+poles : sequence of complex
+    The n desired closed-loop poles (1/time).
+options : PolePlacementOptions, optional
+
+Returns
+-------
+PolePlacement
+    ``K`` (m x n complex), ``condition``, ``status`` and ``warning``; an uncontrollable pair gives
+    ``status == Status.failed`` with the reason in ``warning`` (not an exception).
+
+Raises
+------
+ValueError
+    If the shapes do not match or the number of poles is not n.
+)doc");
+
+  m.def(
+      "place_poles_single_input",
+      [](const Eigen::MatrixXcd& a, const Eigen::VectorXcd& b, const std::vector<complex>& poles, const Options& options) {
+        return place_poles_single_input<double>(a, b, poles, options);
+      },
+      arg("A"), arg("b"), arg("poles"), arg("options") = Options{}, py::call_guard<py::gil_scoped_release>(), R"doc(
+Ackermann's formula ``k' = e_n' P^-1 phi(A)``, ``P = [b, Ab, ..., A^(n-1) b]`` (sec. 4.2).
+
+Parameters
+----------
+A : array_like
+    n x n system matrix (1/time).
+b : array_like
+    Input vector of length n.
+poles : sequence of complex
+    The n desired closed-loop poles (1/time).
+options : PolePlacementOptions, optional
+
+Returns
+-------
+PolePlacement
+    ``K`` is 1 x n; ``condition`` is that of the controllability matrix.
+
+Raises
+------
+ValueError
+    If the shapes do not match or the number of poles is not n.
+)doc");
+}
+
+}  // namespace flexarm::python

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief Bindings of design/design_spec.hpp and design/design_loop.hpp: the model-update loop.
+#include <functional>
+#include <optional>
+
+#include "bindings.hpp"
+#include "flexarm/design/design_loop.hpp"
+#include "flexarm/design/design_spec.hpp"
+
+namespace flexarm::python {
+
+void bind_design(py::module_& m) {
+  using py::arg;
+  using Iteration = DesignIteration<double>;
+  using Check = ModeCheck<double>;
+  using Result = DesignResult<double>;
+
+  py::class_<DesignSpec>(m, "DesignSpec", R"doc(
+What the design loop is asked to achieve (sec. 4.1).
+
+Parameters
+----------
+targets : sequence of complex
+    Desired poles of the modal model (1/time); a complex target stands for its conjugate too.
+model_order : int
+    States of the modal model (default 2: the dominant pair).
+tolerance : float
+    Converged when every true dominant pole is within this of its target (1/time; default 1e-6,
+    the paper's six decimals).
+max_iterations : int
+    Iteration limit (default 20).
+check_modes : int
+    Closed-loop eigenvalues examined after the loop (sec. 4.3.3; default 8).
+light_damping : float
+    Damping ratio below which a mode is flagged (dimensionless; default 0.02).
+fit : FitOptions
+    Sample points of the fit of B.
+)doc")
+      .def(py::init([](std::vector<complex> targets, int model_order, double tolerance, int max_iterations,
+                       int check_modes, double light_damping, const FitOptions& fit) {
+             DesignSpec d;
+             d.targets = std::move(targets);
+             d.model_order = model_order;
+             d.tolerance = tolerance;
+             d.max_iterations = max_iterations;
+             d.check_modes = check_modes;
+             d.light_damping = light_damping;
+             d.fit = fit;
+             return d;
+           }),
+           arg("targets") = std::vector<complex>{}, arg("model_order") = DesignSpec{}.model_order,
+           arg("tolerance") = DesignSpec{}.tolerance, arg("max_iterations") = DesignSpec{}.max_iterations,
+           arg("check_modes") = DesignSpec{}.check_modes, arg("light_damping") = DesignSpec{}.light_damping,
+           arg("fit") = FitOptions{})
+      .def_property(
+          "targets", [](const DesignSpec& d) { return to_array(d.targets); },
+          [](DesignSpec& d, std::vector<complex> t) { d.targets = std::move(t); },
+          "desired poles (1/time), 1-D complex; a complex target stands for its conjugate")
+      .def_readwrite("model_order", &DesignSpec::model_order, "states of the modal model")
+      .def_readwrite("tolerance", &DesignSpec::tolerance, "|true - target| for convergence (1/time)")
+      .def_readwrite("max_iterations", &DesignSpec::max_iterations, "iteration limit")
+      .def_readwrite("check_modes", &DesignSpec::check_modes, "closed-loop eigenvalues examined afterwards")
+      .def_readwrite("light_damping", &DesignSpec::light_damping, "damping ratio flagged as light (dimensionless)")
+      .def_readwrite("fit", &DesignSpec::fit, "FitOptions of the modal fit")
+      .def("__repr__", [](const DesignSpec& d) {
+        return "DesignSpec(targets=" + py::repr(py::cast(d.targets)).cast<std::string>() +
+               ", model_order=" + std::to_string(d.model_order) + ", tolerance=" + repr_double(d.tolerance) +
+               ", max_iterations=" + std::to_string(d.max_iterations) + ")";
+      });
+
+  py::class_<Iteration>(m, "DesignIteration", "One iteration of the design loop (Table 4-2 is a list of these).")
+      .def_readonly("index", &Iteration::index, "0 is the starting point")
+      .def_property_readonly(
+          "true_poles", [](const Iteration& i) { return to_array(i.true_poles); },
+          "true dominant poles of the exact model with this iteration's gains, tracked to the targets (1/time)")
+      .def_property_readonly(
+          "model_poles", [](const Iteration& i) { return to_array(i.model_poles); },
+          "eigenvalues of the modal model designed on (the previous true poles; 1/time)")
+      .def_property_readonly(
+          "placed_poles", [](const Iteration& i) { return to_array(i.placed_poles); },
+          "the modal model's poles after placement (1/time)")
+      .def_readonly("position_gain", &Iteration::position_gain, "total kp at the joint after this iteration (torque/rad)")
+      .def_readonly("velocity_gain", &Iteration::velocity_gain,
+                    "total kv at the joint after this iteration (torque/(rad/time))")
+      .def_readonly("fit_residual", &Iteration::fit_residual, "relative residual of the fit of B (dimensionless)")
+      .def_readonly("condition", &Iteration::condition, "condition number of the placement (dimensionless)")
+      .def_readonly("error", &Iteration::error, "max over targets of |true pole - target| (1/time)")
+      .def("__repr__", [](const Iteration& i) {
+        return "DesignIteration(index=" + std::to_string(i.index) + ", true_poles=" +
+               py::repr(py::cast(i.true_poles)).cast<std::string>() + ", error=" + repr_double(i.error) + ")";
+      });
+
+  py::class_<Check>(m, "ModeCheck", "A closed-loop eigenvalue examined after the loop (sec. 4.3.3).")
+      .def_readonly("eigenvalue", &Check::eigenvalue, "s (1/time)")
+      .def_readonly("natural_frequency", &Check::natural_frequency, "|s| (rad/time)")
+      .def_readonly("damping_ratio", &Check::damping_ratio, "-Re(s)/|s| (dimensionless)")
+      .def_readonly("lightly_damped", &Check::lightly_damped, "damping ratio below DesignSpec.light_damping (and stable)")
+      .def_readonly("unstable", &Check::unstable, "Re(s) > 0")
+      .def_readonly("placed", &Check::placed, "one of the poles the loop placed")
+      .def("__repr__", [](const Check& c) {
+        return "ModeCheck(eigenvalue=" + repr_complex(c.eigenvalue) + ", damping_ratio=" + repr_double(c.damping_ratio) +
+               ", placed=" + (c.placed ? "True" : "False") + ")";
+      });
+
+  py::class_<Result>(m, "DesignResult", R"doc(
+The result of `design`: every iteration, the final gains, the higher-mode check and the status.
+
+``status`` is ``Status.converged`` when the true dominant poles met the targets; otherwise
+``max_iterations``, ``diverged`` or ``failed`` with the reason in ``message``.
+)doc")
+      .def_readonly("status", &Result::status, "Status of the loop")
+      .def_readonly("message", &Result::message, "how the loop ended")
+      .def_readonly("iterations", &Result::iterations, "list of DesignIteration; [0] is the starting point")
+      .def_property_readonly(
+          "targets", [](const Result& r) { return to_array(r.targets); }, "the targets with conjugates completed (1/time)")
+      .def_readonly("joint", &Result::joint, "element index of the controlled joint")
+      .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
+      .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")
+      .def_readonly("higher_modes", &Result::higher_modes, "list of ModeCheck: the first check_modes closed-loop eigenvalues")
+      .def_readonly("dominant_placed", &Result::dominant_placed,
+                    "False when the placed poles are not the lowest-frequency ones (sec. 4.3.3)")
+      .def_readonly("warnings", &Result::warnings, "list of str")
+      .def_readonly("closed_loop", &Result::closed_loop, "the Chain with the final gains (None if the loop failed early)")
+      .def("__repr__", [](const Result& r) {
+        return "DesignResult(status=" + std::string(to_string(r.status)) + ", iterations=" +
+               std::to_string(r.iterations.empty() ? 0 : r.iterations.size() - 1) + ", position_gain=" +
+               repr_double(r.position_gain) + ", velocity_gain=" + repr_double(r.velocity_gain) + ")";
+      });
+
+  m.def(
+      "design",
+      [](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
+         const DesignSpec& spec, std::optional<py::function> on_iteration) {
+        std::function<void(const Iteration&)> callback;
+        if (on_iteration)
+          callback = [&on_iteration](const Iteration& it) {
+            py::gil_scoped_acquire acquire;  // the loop runs with the GIL released
+            (*on_iteration)(it);
+          };
+        py::gil_scoped_release release;
+        return design(chain, sensors, actuators, spec, callback);
+      },
+      arg("chain"), arg("sensors"), arg("actuators"), arg("spec"), arg("on_iteration") = py::none(), R"doc(
+The model-update design loop of sec. 4.1 for one actuated joint with angle and/or rate feedback.
+
+Each iteration: (1) the exact model with the current joint gains; (2) the modal model of the
+tracked dominant poles (Lambda, C, B by SVD fit); (3) pole placement on it, ``K C^-1`` giving
+physical gain increments on the measured joint angle (kp) and rate (kv); (4) the new true
+poles from det P_h(s) = 0. Stops when every true pole is within the tolerance (converged),
+when the error grows three times in a row (diverged), or at max_iterations. Afterwards the
+first ``check_modes`` closed-loop eigenvalues are examined (sec. 4.3.3). Runs with the GIL
+released.
+
+Parameters
+----------
+chain : Chain
+    The arm with its initial joint gains.
+sensors : list of Sensor
+    The joint's angle and/or rate, as many as ``spec.model_order``.
+actuators : list of Actuator
+    Exactly one joint_torque actuator.
+spec : DesignSpec
+    Targets and options.
+on_iteration : callable, optional
+    Called with each DesignIteration as it completes (progress output); an exception it
+    raises ends the run and propagates.
+
+Returns
+-------
+DesignResult
+    Non-convergence is a ``status`` on the result, not an exception.
+
+Raises
+------
+ValueError
+    For a spec the loop cannot run, e.g. ``design/targets: every target must lie in the open
+    left half plane``.
+)doc");
+}
+
+}  // namespace flexarm::python

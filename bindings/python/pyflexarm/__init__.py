@@ -1,0 +1,127 @@
+"""Controller design for flexible arms after Book & Majette (1983).
+
+pyflexarm is a thin layer over the C++ library flexarm: exact transfer-matrix models of arms
+made of Bernoulli-Euler beams, joints and lumped elements; their eigenvalues (certified by an
+argument-principle count), mode shapes and exact transfer functions G(s); the modal model
+``dx/dt = Lambda x + B u, y = C x`` with B fitted by SVD; pole placement; and the model-update
+design loop of sec. 4. Names match the C++ ones (``flexarm::find_eigenvalues`` is
+``pyflexarm.find_eigenvalues``).
+
+Quick start::
+
+    import pyflexarm as fa
+    spec = fa.load_spec("examples/specs/case2_flexible.json")
+    result = fa.design(spec.chain, spec.sensors, spec.actuators, spec.design)
+    print(result.status, result.position_gain, result.velocity_gain)
+
+Conventions: the state at a station is ``[-w, psi, M, V]`` (include/flexarm/types.hpp);
+``s`` is the Laplace variable (1/time). Bad input raises ``ValueError`` (``InvalidArgument``)
+naming the field; non-convergence is a ``Status`` on the result. ``pyflexarm.plot`` draws
+the paper's figures (needs matplotlib).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from typing import Any, Mapping
+
+from . import _core
+from ._core import *  # noqa: F403  (re-export: names match the C++ API one for one)
+from ._core import __version__
+
+__all__ = sorted(
+    [name for name in dir(_core) if not name.startswith("_")] + ["load_spec", "spec_from_dict", "plot"]
+)
+
+
+def load_spec(path: str | os.PathLike[str]) -> ArmSpec:  # noqa: F405
+    """Read and parse a JSON spec file, as ``flexarm_design`` does.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The spec file (the schema of docs/spec_schema.md); "-" reads standard input.
+
+    Returns
+    -------
+    ArmSpec
+        The validated spec: chain, sensors, actuators, analysis options, design section.
+
+    Raises
+    ------
+    ValueError
+        For an unreadable path, or with a JSON pointer to the offending field
+        (``/chain/2/EI: must be positive``).
+    """
+    return _core.load_spec(os.fspath(path))
+
+
+def _to_json(value: Any) -> Any:
+    """JSON stand-ins for what ``json`` cannot write: complex -> [re, im], numpy -> Python."""
+    if isinstance(value, complex):
+        return [value.real, value.imag]
+    tolist = getattr(value, "tolist", None)  # numpy arrays and scalars
+    if callable(tolist):
+        return tolist()
+    msg = f"{type(value).__name__} is not JSON serializable"
+    raise TypeError(msg)
+
+
+def _check_finite(value: Any, pointer: str) -> None:
+    """Rejects NaN and infinities with the C++ parser's message (JSON cannot carry them)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        msg = f"{pointer or '/'}: must be a finite number"
+        raise InvalidArgument(msg)  # noqa: F405
+    if isinstance(value, complex):
+        _check_finite(value.real, pointer + "/0")
+        _check_finite(value.imag, pointer + "/1")
+    elif isinstance(value, Mapping):
+        for key, item in value.items():
+            token = str(key).replace("~", "~0").replace("/", "~1")
+            _check_finite(item, f"{pointer}/{token}")
+    elif isinstance(value, (list, tuple)):
+        for i, item in enumerate(value):
+            _check_finite(item, f"{pointer}/{i}")
+
+
+def spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> ArmSpec:  # noqa: F405
+    """Parse a spec given as a Python mapping (the JSON document as dicts and lists).
+
+    The mapping goes through ``json.dumps`` and the C++ parser, so it is checked exactly as a
+    file would be. Complex numbers may stand for ``[re, im]`` pairs (design targets) and numpy
+    arrays or scalars for lists and numbers.
+
+    Parameters
+    ----------
+    spec : Mapping
+        E.g. ``{"chain": [{"type": "beam", "length": 0.5, "EI": 1.0, "mu": 1.0}],
+        "boundary": {"left": "clamped", "right": "free"}}`` (lengths, force*length^2,
+        mass/length as in the schema).
+    origin : str, optional
+        Names the source in messages and is the default spec name.
+
+    Returns
+    -------
+    ArmSpec
+
+    Raises
+    ------
+    ValueError
+        With a JSON pointer to the offending field, e.g. ``/chain/0/EI: must be positive``.
+    TypeError
+        For values that have no JSON form.
+    """
+    _check_finite(spec, "")
+    return _core.parse_spec(json.dumps(spec, default=_to_json), origin)
+
+
+def __getattr__(name: str) -> Any:
+    # `pyflexarm.plot` without an explicit import; matplotlib is needed only when drawing
+    if name == "plot":
+        import importlib
+
+        return importlib.import_module(".plot", __name__)
+    msg = f"module {__name__!r} has no attribute {name!r}"
+    raise AttributeError(msg)

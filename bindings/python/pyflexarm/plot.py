@@ -1,0 +1,248 @@
+"""Pictures of Book & Majette (1983) sec. 4.3 from pyflexarm results (needs matplotlib).
+
+- `mode_shapes`: the position modes along the arm, each labelled with its eigenvalue and
+  natural frequency (Figs. 4-3 to 4-6: uncontrolled, stiff, flexible, floppy).
+- `pole_convergence`: the dominant pole over the design iterations in the complex plane
+  (Fig. 4-2).
+- `bode`: magnitude and phase of the exact ``G(j omega)`` against the modal model's.
+
+Every function draws into given axes or new ones and returns them; nothing is shown or saved
+(call ``fig.savefig``). matplotlib is imported when a function is called, so importing this
+module never fails.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
+
+import numpy as np
+
+from . import _core
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = ["bode", "modes", "mode_shapes", "pole_convergence"]
+
+
+def _pyplot() -> Any:
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError as error:  # pragma: no cover - depends on the environment
+        msg = "pyflexarm.plot needs matplotlib (pip install matplotlib)"
+        raise ImportError(msg) from error
+    return plt
+
+
+def _axes(ax: Axes | None) -> Axes:
+    if ax is not None:
+        return ax
+    _, ax = _pyplot().subplots(figsize=(7.0, 4.5), layout="constrained")
+    return ax
+
+
+def _pole_text(s: complex) -> str:
+    if s.imag == 0:
+        return f"{s.real:.4g}"
+    return f"{s.real:.4g} ± {abs(s.imag):.4g}j"
+
+
+def modes(chain: _core.Chain, count: int = 3, points_per_beam: int = 41) -> list[_core.ModeShape]:
+    """The first modes of a chain: one mode shape per eigenvalue with Im s >= 0, by |s|.
+
+    Parameters
+    ----------
+    chain : Chain
+        The arm (with its joint gains: a closed-loop chain gives the controlled modes).
+    count : int, optional
+        Number of modes (default 3, as in Figs. 4-3 to 4-6).
+    points_per_beam : int, optional
+        Samples along each beam (default 41).
+
+    Returns
+    -------
+    list of ModeShape
+        Normalised so that the largest |w| at the element ends is 1 (ModeShape).
+    """
+    roots = _core.find_eigenvalues(chain, count=2 * count + 2)
+    upper = [s for s in roots.values() if s.imag >= 0][:count]
+    return [_core.mode_shape(chain, s, points_per_beam) for s in upper]
+
+
+def mode_shapes(
+    chain: _core.Chain,
+    count: int = 3,
+    *,
+    points_per_beam: int = 41,
+    ax: Axes | None = None,
+    title: str | None = None,
+    imaginary: bool = True,
+) -> Axes:
+    """Position mode shapes w(z) along the arm (Figs. 4-3 to 4-6).
+
+    Parameters
+    ----------
+    chain : Chain
+        The arm; pass ``DesignResult.closed_loop`` for the controlled modes.
+    count : int, optional
+        Number of modes (default 3).
+    points_per_beam : int, optional
+        Samples along each beam (default 41).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default: a new figure).
+    title : str, optional
+        Axes title.
+    imaginary : bool, optional
+        Also draw Im w dashed: damped modes are complex (the paper notes their "substantial
+        imaginary part"). Default True.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The position z (length) on the x axis, the normalised deflection w on the y axis; the
+        legend gives each mode's eigenvalue s (1/time) and natural frequency |s| (rad/time).
+    """
+    ax = _axes(ax)
+    for k, shape in enumerate(modes(chain, count, points_per_beam)):
+        s = complex(shape.eigenvalue)
+        label = f"mode {k + 1}: s = {_pole_text(s)}, |s| = {abs(s):.4g} rad/s"
+        # samples come beam by beam: break the line between beams (a joint or lumped element)
+        z, w, element = shape.z, shape.w, shape.element
+        breaks = np.flatnonzero(np.diff(element)) + 1
+        colour = f"C{k}"
+        for i, (zs, ws) in enumerate(zip(np.split(z, breaks), np.split(w, breaks))):
+            ax.plot(zs, ws.real, color=colour, label=label if i == 0 else None)
+            if imaginary and np.max(np.abs(ws.imag)) > 1e-6:
+                ax.plot(zs, ws.imag, color=colour, linestyle="--", linewidth=0.8)
+    ax.axhline(0.0, color="0.6", linewidth=0.5)
+    ax.set_xlabel("position along the arm z")
+    ax.set_ylabel("deflection w (normalised; dashed: Im w)" if imaginary else "deflection w (normalised)")
+    if title:
+        ax.set_title(title)
+    ax.legend(fontsize="small")
+    return ax
+
+
+def _dominant(poles: np.ndarray) -> complex:
+    return complex(poles[np.argmax(poles.imag)])
+
+
+def pole_convergence(
+    results: _core.DesignResult | Mapping[str, _core.DesignResult],
+    *,
+    ax: Axes | None = None,
+    annotate: bool = True,
+) -> Axes:
+    """The dominant pole at each design iteration in the complex plane (Fig. 4-2).
+
+    Parameters
+    ----------
+    results : DesignResult or mapping of str to DesignResult
+        One run, or several keyed by a label (e.g. {"stiff": ..., "flexible": ...}).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default: a new figure).
+    annotate : bool, optional
+        Number the iterates (default True).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        Re s and Im s (1/time) of the member with Im s > 0 of the dominant pair; crosses mark
+        the targets.
+    """
+    ax = _axes(ax)
+    runs = {"design": results} if isinstance(results, _core.DesignResult) else dict(results)
+    for k, (label, result) in enumerate(runs.items()):
+        poles = np.array([_dominant(it.true_poles) for it in result.iterations])
+        colour = f"C{k}"
+        ax.plot(poles.real, poles.imag, "o-", color=colour, markersize=4, label=f"{label} ({len(poles) - 1} iterations)")
+        target = _dominant(result.targets)
+        ax.plot([target.real], [target.imag], "x", color=colour, markersize=10, markeredgewidth=2)
+        if annotate:
+            for i, p in enumerate(poles):
+                ax.annotate(str(i), (p.real, p.imag), textcoords="offset points", xytext=(4, 4), fontsize="x-small")
+    ax.axvline(0.0, color="0.6", linewidth=0.5)
+    ax.set_xlabel("Re s (1/s)")
+    ax.set_ylabel("Im s (rad/s)")
+    ax.set_title("dominant pole over the design iterations (x: target)")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def _exact_response(
+    chain: _core.Chain, sensors: Sequence[_core.Sensor], actuators: Sequence[_core.Actuator], s: np.ndarray
+) -> np.ndarray:
+    try:
+        return _core.transfer_function(chain, sensors, actuators, s)
+    except ValueError:
+        # some s hit an undamped pole to rounding: evaluate point by point, NaN there
+        out = np.full(s.shape + (len(sensors), len(actuators)), np.nan, dtype=complex)
+        for i, sk in enumerate(s):
+            try:
+                out[i] = _core.transfer_function(chain, sensors, actuators, sk)
+            except ValueError:
+                pass
+        return out
+
+
+def bode(
+    chain: _core.Chain,
+    sensors: Sequence[_core.Sensor],
+    actuators: Sequence[_core.Actuator],
+    model: _core.ModalModel | Sequence[_core.ModalModel],
+    omega: np.ndarray | None = None,
+    *,
+    output: int = 0,
+    input: int = 0,  # noqa: A002  (the control-engineering name)
+    axes: tuple[Axes, Axes] | None = None,
+    title: str | None = None,
+) -> tuple[Axes, Axes]:
+    """Bode plot of the exact ``G(j omega)`` (sec. 3.3.4) against the modal model's (eq. 5).
+
+    Parameters
+    ----------
+    chain, sensors, actuators
+        The exact model, as for `transfer_function`.
+    model : ModalModel or sequence of ModalModel
+        E.g. from `build_modal_model` on the same chain; several models (of different orders)
+        are drawn together.
+    omega : array_like, optional
+        Frequencies (rad/time); default: 600 points log-spaced a decade either side of the
+        eigenvalue magnitudes of the models.
+    output, input : int, optional
+        Which sensor and actuator (default 0, 0).
+    axes : (Axes, Axes), optional
+        Magnitude and phase axes (default: a new figure).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    (matplotlib.axes.Axes, matplotlib.axes.Axes)
+        Magnitude (dB of the sensor's unit per actuator unit) and phase (degrees) over omega.
+    """
+    models = [model] if isinstance(model, _core.ModalModel) else list(model)
+    if omega is None:
+        magnitudes = np.abs(np.concatenate([m.eigenvalues for m in models]))
+        magnitudes = magnitudes[magnitudes > 0]
+        low = np.log10(magnitudes.min()) - 1 if magnitudes.size else -2
+        high = np.log10(magnitudes.max()) + 1 if magnitudes.size else 2
+        omega = np.logspace(low, high, 600)
+    omega = np.asarray(omega, dtype=float)
+    s = 1j * omega
+    curves = [(_exact_response(chain, sensors, actuators, s)[:, output, input], "exact G(jω) (transfer matrices)", "-")]
+    for m in models:
+        curves.append((m.transfer_function(s)[:, output, input], f"modal model, n = {len(m.eigenvalues)}", "--"))
+    if axes is None:
+        _, axes = _pyplot().subplots(2, 1, sharex=True, figsize=(7.0, 6.0), layout="constrained")
+    mag, phase = axes
+    for g, label, style in curves:
+        mag.semilogx(omega, 20 * np.log10(np.abs(g)), style, label=label)
+        phase.semilogx(omega, np.degrees(np.unwrap(np.angle(g))), style, label=label)
+    mag.set_ylabel("magnitude (dB)")
+    phase.set_ylabel("phase (deg)")
+    phase.set_xlabel("ω (rad/s)")
+    mag.legend(fontsize="small")
+    names = f"{sensors[output].kind} / {actuators[input].kind}"
+    mag.set_title(f"{title}: {names}" if title else names)
+    return mag, phase

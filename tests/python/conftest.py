@@ -1,0 +1,67 @@
+"""Shared fixtures of the pyflexarm tests: paths, the shipped specs, cached design runs."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+import pyflexarm as fa
+
+ROOT = Path(__file__).resolve().parents[2]
+SPECS = ROOT / "examples" / "specs"
+CASES = ("case1_stiff", "case2_flexible", "case3_floppy")
+
+
+def spec_path(name: str) -> Path:
+    path = SPECS / f"{name}.json"
+    if not path.exists():
+        pytest.skip(f"{path.relative_to(ROOT)} is not in this checkout")
+    return path
+
+
+def shipped_specs() -> list[Path]:
+    return sorted(SPECS.glob("*.json")) if SPECS.is_dir() else []
+
+
+def flexarm_design_binary() -> Path | None:
+    """The CLI to compare against: $FLEXARM_DESIGN, the release build, or flexarm_design on PATH."""
+    env = os.environ.get("FLEXARM_DESIGN")
+    if env:
+        return Path(env) if Path(env).is_file() else None
+    # the release build: apps/CMakeLists.txt puts the executable in apps/ (older trees: a
+    # subdirectory of its own)
+    for built in (ROOT / "build/release/apps/flexarm_design", ROOT / "build/release/apps/flexarm_design/flexarm_design"):
+        if built.is_file():
+            return built
+    found = shutil.which("flexarm_design")
+    return Path(found) if found else None
+
+
+@pytest.fixture(scope="session")
+def cli() -> Path:
+    binary = flexarm_design_binary()
+    if binary is None:
+        pytest.skip("flexarm_design not found: set FLEXARM_DESIGN, or build flexarm_design in build/release")
+    # a stale or partial build must not pass for the current one
+    try:
+        done = subprocess.run([str(binary), "--version"], capture_output=True, text=True, timeout=60)
+    except OSError as error:
+        pytest.skip(f"{binary} does not run: {error}")
+    if done.stdout.split() != ["flexarm_design", fa.__version__]:
+        pytest.skip(f"{binary} --version printed {done.stdout.strip()!r}, not 'flexarm_design {fa.__version__}'")
+    return binary
+
+
+_designs: dict[str, fa.DesignResult] = {}
+
+
+def designed(name: str) -> tuple[fa.ArmSpec, fa.DesignResult]:
+    """The design run of a shipped spec, computed once per test session (each takes seconds)."""
+    spec = fa.load_spec(spec_path(name))
+    if name not in _designs:
+        _designs[name] = fa.design(spec.chain, spec.sensors, spec.actuators, spec.design)
+    return spec, _designs[name]

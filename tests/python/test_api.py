@@ -1,0 +1,179 @@
+"""The Python API: building chains, loading specs (path, PathLike, dict), eigenvalues, mode
+shapes as numpy arrays, the modal model and its real form, python-control interoperability."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import spec_path
+
+import pyflexarm as fa
+
+
+def fig_4_1() -> tuple[fa.Chain, list[fa.Sensor], list[fa.Actuator]]:
+    """The arm of Fig. 4-1, built in Python."""
+    chain = fa.Chain(
+        [fa.Beam(0.5, 1.0, 1.0), fa.RotaryJoint(stiffness=1e-6, actuated=True), fa.Beam(0.5, 1.0, 1.0)],
+        fa.Boundary.clamped,
+        "free",
+    )
+    return chain, [fa.Sensor("joint_angle", 1), fa.Sensor(fa.SensorKind.joint_rate, 1)], [fa.Actuator("joint_torque", 1)]
+
+
+def test_python_chain_equals_the_loaded_spec() -> None:
+    chain, sensors, actuators = fig_4_1()
+    spec = fa.load_spec(spec_path("book_majette_fig4_1"))
+    assert spec.chain.elements() == chain.elements()
+    assert spec.chain.left() == fa.Boundary.clamped
+    assert spec.chain.right() == fa.Boundary.free
+    assert spec.sensors == sensors
+    assert spec.actuators == actuators
+    assert spec.design is None
+    assert len(chain) == chain.size() == 3
+    assert chain.length() == 1.0
+    assert fa.element_type_name(chain.element(1)) == "joint"
+    assert fa.element_length(chain.element(0)) == 0.5
+    # same chain, same numbers: bit for bit
+    np.testing.assert_array_equal(fa.find_eigenvalues(chain).values(), fa.find_eigenvalues(spec.chain).values())
+
+
+def test_specs_load_from_path_pathlike_text_and_dict() -> None:
+    path = spec_path("case2_flexible")
+    from_str = fa.load_spec(str(path))
+    from_path = fa.load_spec(Path(path))
+    text = path.read_text()
+    from_text = fa.parse_spec(text, origin=str(path))
+    from_dict = fa.spec_from_dict(json.loads(text))
+    for spec in (from_path, from_text):
+        assert fa.spec_to_json(spec) == fa.spec_to_json(from_str)
+    # a dict has no file name: the name comes from the document here
+    assert from_dict.name == "case2_flexible"
+    assert fa.spec_to_json(from_dict) == fa.spec_to_json(from_str)
+    # round trip through the writer
+    again = fa.parse_spec(fa.spec_to_json(from_str))
+    assert fa.spec_to_json(again) == fa.spec_to_json(from_str)
+    # complex numbers and numpy values are accepted in dicts
+    d = json.loads(text)
+    d["design"]["targets"] = [complex(-1.36, 1.36)]
+    d["chain"][0]["EI"] = np.float64(1.0)
+    d["analysis"]["eigenvalues"] = np.int64(10)
+    assert fa.spec_to_json(fa.spec_from_dict(d)) == fa.spec_to_json(from_str)
+    np.testing.assert_array_equal(from_str.design.targets, [-1.36 + 1.36j])
+
+
+def test_arm_spec_from_python_validates_ports() -> None:
+    chain, sensors, actuators = fig_4_1()
+    spec = fa.ArmSpec("mine", chain, sensors, actuators, design=fa.DesignSpec([-0.35 + 0.35j]))
+    assert spec.design.model_order == 2
+    assert json.loads(fa.spec_to_json(spec))["name"] == "mine"
+    with pytest.raises(ValueError, match=r"^/sensors/0/element: element 0 is not a joint$"):
+        fa.ArmSpec("bad", chain, [fa.Sensor("joint_angle", 0)])
+
+
+def test_eigenvalues_are_certified_and_conjugate() -> None:
+    chain, _, _ = fig_4_1()
+    roots = fa.find_eigenvalues(chain, fa.RootSearchOptions(count=8))
+    assert roots.certified
+    assert roots.status == fa.Status.converged
+    assert str(roots.status) == "converged"
+    assert roots.counted_in_disc == roots.found_in_disc == len(roots) >= 8
+    values = roots.values()
+    np.testing.assert_array_equal(np.sort_complex(values), np.sort_complex(values.conj()))
+    assert all(r.residual < 1e-8 for r in roots.roots)  # |D| relative to its largest minor
+    # the residual is the characteristic function's relative size there
+    assert fa.characteristic(chain, values[2]).relative == roots.roots[2].residual
+    # locking the joint gives the clamped-actuator frequency of the paper, 3.52 rad/s
+    locked = fa.find_eigenvalues(chain.with_joints_locked(), count=2).values()
+    assert abs(locked[0]) == pytest.approx(3.516, abs=1e-3)  # 1.8751^2 for L = EI = mu = 1
+    # options and count together: count wins
+    assert len(fa.find_eigenvalues(chain, fa.RootSearchOptions(count=8), count=2)) == 2
+
+
+def test_mode_shapes_are_numpy_arrays_along_the_arm() -> None:
+    chain, sensors, _ = fig_4_1()
+    lam = fa.find_eigenvalues(chain, count=4).values()[3]
+    shape = fa.mode_shape(chain, lam, points_per_beam=11)
+    n = 22  # 11 per beam
+    assert shape.z.shape == shape.position.shape == shape.element.shape == (n,)
+    assert shape.states.shape == (n, 4)
+    np.testing.assert_array_equal(shape.w, -shape.states[:, 0])
+    np.testing.assert_array_equal(shape.psi, shape.states[:, 1])
+    assert list(shape.element) == [0] * 11 + [2] * 11
+    assert shape.z[0] == 0.0 and shape.z[-1] == 1.0
+    # normalised: the largest |w| at the element ends is 1, real and positive
+    ends = np.abs(shape.w[[0, 10, 11, 21]])
+    assert ends.max() == pytest.approx(1.0, rel=1e-12)
+    assert shape.residual < 1e-10
+    assert shape.joint_angles.shape == (3,)
+    assert shape.joint_angles[0] == 0 and shape.joint_angles[1] != 0
+    # w is continuous across the joint; the slope jumps by the joint angle
+    assert shape.w[10] == pytest.approx(shape.w[11], abs=1e-12)
+    assert shape.psi[11] - shape.psi[10] == pytest.approx(shape.joint_angles[1], rel=1e-9)
+    # the sensors see the mode: angle theta and rate lambda * theta
+    c = fa.mode_outputs(chain, lam, sensors)
+    assert c[0] == pytest.approx(shape.joint_angles[1], rel=1e-9)
+    assert c[1] == pytest.approx(lam * shape.joint_angles[1], rel=1e-9)
+    assert shape.samples[5].state.shape == (4,)
+
+
+def test_modal_model_real_form_and_statespace() -> None:
+    chain, sensors, actuators = fig_4_1()
+    lam = fa.find_eigenvalues(chain, count=4).values()
+    model = fa.build_modal_model(chain, sensors, actuators, lam)
+    assert model.eigenvalues.shape == (4,)
+    assert model.B.shape == (4, 1) and model.C.shape == (2, 4)
+    np.testing.assert_array_equal(model.A(), np.diag(lam))
+    assert len(model.sample_points) == 4 * fa.FitOptions().points_per_eigenvalue
+    real = model.to_real_form()
+    assert real.A.dtype == np.float64
+    s = np.array([0.3j, 2.0 + 1j, 20j])
+    g_real = np.array([real.C @ np.linalg.solve(sk * np.eye(4) - real.A, real.B) for sk in s])
+    np.testing.assert_allclose(g_real, model.transfer_function(s), rtol=1e-9)  # a change of basis: rounding
+    # a model made in Python
+    mine = fa.ModalModel([-1 + 2j, -1 - 2j], [[1], [1]], [[1j, -1j]])
+    np.testing.assert_allclose(mine.to_real_form().A, [[-1, 2], [-2, -1]])
+    with pytest.raises(ValueError, match="^B: "):
+        fa.ModalModel([-1], [[1], [2]], [[1]])
+
+    control = pytest.importorskip("control")
+    sys = model.to_statespace()
+    assert isinstance(sys, control.StateSpace)
+    w = np.array([0.01, 1.0, 30.0])
+    response = sys(1j * w)  # (p, m, len(w))
+    np.testing.assert_allclose(np.moveaxis(response, -1, 0), model.transfer_function(1j * w), rtol=1e-9)
+
+
+def test_gil_free_functions_give_identical_results_in_threads() -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    spec = fa.load_spec(spec_path("case1_stiff"))
+    runs = [lambda: fa.design(spec.chain, spec.sensors, spec.actuators, spec.design) for _ in range(2)]
+    with ThreadPoolExecutor(2) as pool:
+        results = list(pool.map(lambda f: f(), runs))
+    assert results[0].position_gain == results[1].position_gain
+    assert results[0].velocity_gain == results[1].velocity_gain
+
+
+def test_design_callback_sees_every_iteration() -> None:
+    spec = fa.load_spec(spec_path("case1_stiff"))
+    seen = []
+    result = fa.design(spec.chain, spec.sensors, spec.actuators, spec.design, on_iteration=lambda it: seen.append(it))
+    assert [it.index for it in seen] == [it.index for it in result.iterations]
+    np.testing.assert_array_equal(seen[-1].true_poles, result.iterations[-1].true_poles)
+
+
+def test_reprs_and_strings() -> None:
+    chain, sensors, actuators = fig_4_1()
+    assert repr(chain.element(0)) == "Beam(length=0.5, EI=1.0, mu=1.0)"
+    assert "RotaryJoint(stiffness=1e-06" in repr(chain)
+    assert repr(sensors[0]) == 'Sensor("joint_angle", element=1)'
+    assert str(fa.Boundary.sliding) == "sliding"
+    assert str(fa.SensorKind.deflection) == "deflection"
+    assert fa.Beam(1, 2, 3) == fa.Beam(1, 2, 3)
+    assert fa.Beam(1, 2, 3) != fa.PointMass(1)
+    assert "certified=True" in repr(fa.find_eigenvalues(chain, count=2))
+    assert fa.damping_ratio(-1 + 1j) == pytest.approx(2**-0.5, rel=1e-15)  # one division
+    assert fa.natural_frequency(3 + 4j) == 5.0

@@ -1,0 +1,88 @@
+"""pyflexarm.plot and the example script (skipped without matplotlib)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import ROOT, designed, spec_path
+
+import pyflexarm as fa
+
+matplotlib = pytest.importorskip("matplotlib")
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from pyflexarm import plot  # noqa: E402
+
+
+def test_modes_are_the_first_upper_half_plane_eigenvalues() -> None:
+    spec = fa.load_spec(spec_path("book_majette_fig4_1"))
+    shapes = plot.modes(spec.chain, 3)
+    values = [m.eigenvalue for m in shapes]
+    assert all(v.imag >= 0 for v in values)
+    assert np.all(np.diff(np.abs(values)) > 0)
+    assert abs(values[0]) == pytest.approx(0.004899, abs=1e-6)  # Fig. 4-3's first mode
+
+
+def test_figures_draw(tmp_path: Path) -> None:
+    spec, result = designed("case2_flexible")
+    ax = plot.mode_shapes(result.closed_loop, 3, title="flexible")
+    assert len(ax.get_legend().get_texts()) == 3
+    assert "rad/s" in ax.get_legend().get_texts()[0].get_text()
+    ax.figure.savefig(tmp_path / "modes.png")
+
+    ax = plot.pole_convergence({"flexible": result})
+    line = ax.get_lines()[0]
+    assert len(line.get_xdata()) == len(result.iterations)
+    assert line.get_xdata()[-1] == pytest.approx(-1.36, abs=1e-5)
+    ax.figure.savefig(tmp_path / "poles.png")
+    plot.pole_convergence(result)  # a single run
+
+    model = fa.build_modal_model(result.closed_loop, spec.sensors, spec.actuators, result.iterations[-1].true_poles)
+    mag, phase = plot.bode(result.closed_loop, spec.sensors, spec.actuators, model, title="flexible")
+    omega = mag.get_lines()[0].get_xdata()
+    exact, modal = (line.get_ydata() for line in mag.get_lines()[:2])
+    # the curves are the two models' |G(j omega)| in dB (angle per torque)
+    s = 1j * omega
+    g = fa.transfer_function(result.closed_loop, spec.sensors, spec.actuators, s)[:, 0, 0]
+    np.testing.assert_allclose(exact, 20 * np.log10(np.abs(g)), rtol=1e-12)
+    np.testing.assert_allclose(modal, 20 * np.log10(np.abs(model.transfer_function(s)[:, 0, 0])), rtol=1e-12)
+    assert omega[0] < abs(result.targets[0]) < omega[-1]
+    assert len(phase.get_lines()) == 2
+    mag.figure.savefig(tmp_path / "bode.png")
+    for name in ("modes.png", "poles.png", "bode.png"):
+        assert (tmp_path / name).stat().st_size > 1000
+    plt.close("all")
+
+
+def test_bode_survives_an_undamped_pole_on_the_grid() -> None:
+    spec = fa.load_spec(spec_path("book_majette_fig4_1"))
+    poles = fa.find_eigenvalues(spec.chain, count=4).values()
+    model = fa.build_modal_model(spec.chain, spec.sensors, spec.actuators, poles)
+    omega = np.array([0.001, abs(poles[1]), 1.0])  # exactly on the first (undamped) mode
+    mag, _ = plot.bode(spec.chain, spec.sensors, spec.actuators, model, omega)
+    assert np.isnan(mag.get_lines()[0].get_ydata()[1])
+    plt.close("all")
+
+
+@pytest.mark.slow
+def test_example_script_renders_every_figure(tmp_path: Path) -> None:
+    script = ROOT / "examples" / "python" / "render_figures.py"
+    done = subprocess.run([sys.executable, str(script), "--out", str(tmp_path)], capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stderr
+    expected = [
+        "fig4_2_dominant_pole_convergence.png",
+        "fig4_3_modes_uncontrolled.png",
+        "fig4_4_modes_stiff.png",
+        "fig4_5_modes_flexible.png",
+        "fig4_6_modes_floppy.png",
+        "bode_case1_stiff.png",
+        "bode_case2_flexible.png",
+        "bode_case3_floppy.png",
+    ]
+    for name in expected:
+        assert (tmp_path / name).stat().st_size > 1000, name
