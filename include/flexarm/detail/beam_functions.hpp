@@ -104,23 +104,18 @@ inline void cos_sin(Scalar x, Scalar& c, Scalar& s) {
 template <class Scalar>
 void apply_compound2(const TransferMatrix<Scalar>& t, CompoundVector<Scalar>& y) {
   using C = Complex<Scalar>;
-  const C ym[4][4] = {{C(0), y(0), y(1), y(2)},
-                      {-y(0), C(0), y(3), y(4)},
-                      {-y(1), -y(3), C(0), y(5)},
-                      {-y(2), -y(4), -y(5), C(0)}};
-  C z[4][4];  // t Y
-  for (int i = 0; i < 4; ++i)
-    for (int k = 0; k < 4; ++k) {
-      C sum(0);
-      for (int j = 0; j < 4; ++j)
-        if (j != k) sum += mul(t(i, j), ym[j][k]);
-      z[i][k] = sum;
-    }
+  // z = t Y, column by column: Y e_k has the three entries +-y_(jk), j != k
+  C z[4][4];
+  for (int i = 0; i < 4; ++i) {
+    const C t0 = t(i, 0), t1 = t(i, 1), t2 = t(i, 2), t3 = t(i, 3);
+    z[i][0] = -(mul(t1, y(0)) + mul(t2, y(1)) + mul(t3, y(2)));
+    z[i][1] = mul(t0, y(0)) - mul(t2, y(3)) - mul(t3, y(4));
+    z[i][2] = mul(t0, y(1)) + mul(t1, y(3)) - mul(t3, y(5));
+    z[i][3] = mul(t0, y(2)) + mul(t1, y(4)) + mul(t2, y(5));
+  }
   for (int p = 0; p < 6; ++p) {  // (t Y) t^T, upper triangle
     const auto [i, l] = kPairs[static_cast<std::size_t>(p)];
-    C sum(0);
-    for (int k = 0; k < 4; ++k) sum += mul(z[i][k], t(l, k));
-    y(p) = sum;
+    y(p) = (mul(z[i][0], t(l, 0)) + mul(z[i][1], t(l, 1))) + (mul(z[i][2], t(l, 2)) + mul(z[i][3], t(l, 3)));
   }
 }
 
