@@ -59,7 +59,8 @@ struct Settings {
 };
 
 /// Median seconds of one call of `run`: `samples` samples, each timing a batch of calls sized
-/// so that all samples together take about seconds_per_figure (at least one call per sample).
+/// so that all samples together take about seconds_per_figure (at least one call per sample, and
+/// at least 3 samples, so a call longer than the budget makes its figure take ~4 calls).
 double median_seconds(const Settings& settings, const std::function<void()>& run) {
   // calibrate: double the batch until it takes 10 ms or the figure's share of a sample
   const double per_sample = settings.seconds_per_figure / settings.samples;
@@ -73,8 +74,12 @@ double median_seconds(const Settings& settings, const std::function<void()>& run
     batch *= 2;
   }
   batch = std::max(1L, static_cast<long>(static_cast<double>(batch) * per_sample / std::max(t, 1e-9)));
+  // a call longer than a sample's share (the plain searches): fewer samples, but at least 3
+  int samples = settings.samples;
+  if (batch == 1 && t > per_sample)
+    samples = std::max(3, std::min(samples, static_cast<int>(settings.seconds_per_figure / t)));
   std::vector<double> times;
-  for (int k = 0; k < settings.samples; ++k) {
+  for (int k = 0; k < samples; ++k) {
     const auto start = Clock::now();
     for (long i = 0; i < batch; ++i) run();
     times.push_back(std::chrono::duration<double>(Clock::now() - start).count() / static_cast<double>(batch));
