@@ -87,7 +87,11 @@ CharacteristicValue<Scalar> characteristic(const BasicChain<Scalar>& chain, cons
   auto normalise = [&](CharacteristicValue<Scalar>& early) {
     const Scalar norm = y.cwiseAbs().maxCoeff();
     if (!(norm > Scalar(0)) || !std::isfinite(static_cast<double>(norm))) {
-      early = {{y(out), log_scale}, Scalar(norm > Scalar(0) ? 1 : 0)};
+      // an exactly zero vector is a true zero of D; an overflowed one (lumped entries like
+      // m J s^4 beyond ~1e77) is reported as NaN, never as a false exact root
+      const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+      early = norm == Scalar(0) ? CharacteristicValue<Scalar>{{Complex<Scalar>(0), log_scale}, Scalar(0)}
+                                : CharacteristicValue<Scalar>{{Complex<Scalar>(nan, nan), log_scale}, nan};
       return false;
     }
     y /= norm;
