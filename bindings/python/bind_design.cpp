@@ -118,6 +118,11 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
       .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")
       .def_readonly("higher_modes", &Result::higher_modes, "list of ModeCheck: the first check_modes closed-loop eigenvalues")
+      .def_readonly("higher_modes_certified", &Result::higher_modes_certified,
+                    "whether the closed-loop eigenvalue list is certified (RootSet.certified)")
+      .def_readonly("higher_modes_found", &Result::higher_modes_found, "closed-loop roots found in the counting disc")
+      .def_readonly("higher_modes_counted", &Result::higher_modes_counted,
+                    "closed-loop roots counted there by the argument principle (-1: unresolved)")
       .def_readonly("dominant_placed", &Result::dominant_placed,
                     "False when the placed poles are not the lowest-frequency ones (sec. 4.3.3)")
       .def_readonly("warnings", &Result::warnings, "list of str")

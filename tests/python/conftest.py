@@ -27,25 +27,30 @@ def shipped_specs() -> list[Path]:
     return sorted(SPECS.glob("*.json")) if SPECS.is_dir() else []
 
 
-def flexarm_design_binary() -> Path | None:
-    """The CLI to compare against: $FLEXARM_DESIGN, the release build, or flexarm_design on PATH."""
+def flexarm_design_binary() -> tuple[Path | None, str]:
+    """The CLI to compare against, and where it was looked for: $FLEXARM_DESIGN, the release
+    build (apps/CMakeLists.txt puts the executable at build/release/apps/flexarm_design; the
+    brief of issue 4 named build/release/apps/flexarm_design/flexarm_design, so both are tried),
+    then flexarm_design on PATH."""
+    candidates = []
     env = os.environ.get("FLEXARM_DESIGN")
     if env:
-        return Path(env) if Path(env).is_file() else None
-    # the release build: apps/CMakeLists.txt puts the executable in apps/ (older trees: a
-    # subdirectory of its own)
-    for built in (ROOT / "build/release/apps/flexarm_design", ROOT / "build/release/apps/flexarm_design/flexarm_design"):
-        if built.is_file():
-            return built
+        candidates.append(Path(env))
+    candidates += [ROOT / "build/release/apps/flexarm_design", ROOT / "build/release/apps/flexarm_design/flexarm_design"]
+    for path in candidates:
+        if path.is_file():
+            return path, ""
     found = shutil.which("flexarm_design")
-    return Path(found) if found else None
+    if found:
+        return Path(found), ""
+    return None, ", ".join(str(c) for c in candidates) + " or PATH"
 
 
 @pytest.fixture(scope="session")
 def cli() -> Path:
-    binary = flexarm_design_binary()
+    binary, tried = flexarm_design_binary()
     if binary is None:
-        pytest.skip("flexarm_design not found: set FLEXARM_DESIGN, or build flexarm_design in build/release")
+        pytest.skip(f"flexarm_design not found (tried {tried}): set FLEXARM_DESIGN or build it in build/release")
     # a stale or partial build must not pass for the current one
     try:
         done = subprocess.run([str(binary), "--version"], capture_output=True, text=True, timeout=60)

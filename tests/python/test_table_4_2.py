@@ -75,6 +75,8 @@ def test_result_is_complete(case: str) -> None:
     assert joint.velocity_gain == result.velocity_gain
     # higher-mode check (sec. 4.3.3): the placed pair is the dominant one and is flagged as placed
     assert result.dominant_placed
+    assert result.higher_modes_certified
+    assert result.higher_modes_found == result.higher_modes_counted >= spec.design.check_modes
     assert len(result.higher_modes) == spec.design.check_modes
     assert sum(m.placed for m in result.higher_modes) == spec.design.model_order
     for m in result.higher_modes:
