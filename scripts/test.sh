@@ -32,12 +32,13 @@ fi
 if [[ "$skip" != *" python "* ]]; then
   stage "Python: pip install . and pytest"
   "$PY" -m pip install -q --disable-pip-version-check . 
-  FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design/flexarm_design" "$PY" -m pytest tests/python -q
+  FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" "$PY" -m pytest tests/python -q
 fi
 
 if [[ "$skip" != *" sanitize "* ]]; then
   stage "C++: tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXARM_WERROR=ON \
+  # no -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
+  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXARM_WERROR=OFF \
     -DFLEXARM_SANITIZE=address,undefined >/dev/null
   cmake --build build/sanitize -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
