@@ -7,7 +7,8 @@ with --json one JSON object ``{"name": {"value": v, "unit": "u"}, ...}`` like fl
   g_vectorised_*        G(s) of the Fig. 4-1 arm at 10 000 points of s = j*omega, one call
                         (the loop runs in C++ with the GIL released)
   g_python_loop_*       the same 10 000 points, one Python call each
-  g_call_overhead       what a Python call adds to one G(s) evaluation
+  g_low_frequency_*     one cheap G(s) (omega = 0.3), per point in one call and per call
+  g_call_overhead       what a Python call adds to one G(s) evaluation (their difference)
   characteristic_*      one evaluation of D(s) from Python, and flexarm_bench's C++ figure
   search_fig41_10*      the eigenvalue search of flexarm_bench (10 modes), Python and C++
   design_*              one design run (Table 4-1, case 2), from Python and by the CLI process
@@ -113,14 +114,27 @@ def main(argv: list[str] | None = None) -> int:
             fa.transfer_function(fig41, sensors, actuators, sk)
 
     loop = median_seconds(python_loop, samples, min_seconds)
-    one = median_seconds(lambda: fa.transfer_function(fig41, sensors, actuators, points[n // 2]), samples, min_seconds)
     add(f"g_vectorised_{n}_points", 1e3 * vectorised, "ms")
     add("g_vectorised_per_point", 1e6 * vectorised / n, "us")
     add(f"g_python_loop_{n}_calls", 1e3 * loop, "ms")
     add("g_python_loop_per_call", 1e6 * loop / n, "us")
-    add("g_call_overhead", 1e6 * (loop - vectorised) / n, "us")
-    add("g_call_overhead_share", 100 * (loop - vectorised) / loop, "%")
-    add("g_single_call", 1e6 * one, "us")
+    add("g_python_loop_to_vectorised", loop / vectorised, "x")
+
+    # the overhead itself, where the C++ work is smallest (one low frequency: the fewest beam
+    # pieces), so that timing noise in the work does not hide it: n calls against one call on
+    # n copies of the same s
+    cheap = 1j * 0.3
+    same = np.full(n, cheap)
+    cheap_vectorised = median_seconds(lambda: fa.transfer_function(fig41, sensors, actuators, same), samples, min_seconds)
+
+    def cheap_loop() -> None:
+        for _ in range(n):
+            fa.transfer_function(fig41, sensors, actuators, cheap)
+
+    cheap_calls = median_seconds(cheap_loop, samples, min_seconds)
+    add("g_low_frequency_per_point", 1e6 * cheap_vectorised / n, "us")
+    add("g_low_frequency_per_call", 1e6 * cheap_calls / n, "us")
+    add("g_call_overhead", 1e6 * (cheap_calls - cheap_vectorised) / n, "us")
 
     # ---- one characteristic function evaluation and the eigenvalue search, as flexarm_bench
     ws = np.logspace(np.log10(5.0), np.log10(1500.0), 64)

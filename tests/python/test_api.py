@@ -119,7 +119,7 @@ def test_mode_shapes_are_numpy_arrays_along_the_arm() -> None:
     assert shape.samples[5].state.shape == (4,)
 
 
-def test_modal_model_real_form_and_statespace() -> None:
+def test_modal_model_and_its_real_form() -> None:
     chain, sensors, actuators = fig_4_1()
     lam = fa.find_eigenvalues(chain, count=4).values()
     model = fa.build_modal_model(chain, sensors, actuators, lam)
@@ -138,7 +138,12 @@ def test_modal_model_real_form_and_statespace() -> None:
     with pytest.raises(ValueError, match="^B: "):
         fa.ModalModel([-1], [[1], [2]], [[1]])
 
+
+
+def test_statespace_via_python_control() -> None:
     control = pytest.importorskip("control")
+    chain, sensors, actuators = fig_4_1()
+    model = fa.build_modal_model(chain, sensors, actuators, fa.find_eigenvalues(chain, count=4).values())
     sys = model.to_statespace()
     assert isinstance(sys, control.StateSpace)
     w = np.array([0.01, 1.0, 30.0])
