@@ -34,7 +34,8 @@ fi
 
 if [[ "$skip" != *" python "* ]]; then
   stage "Python: pip install . and pytest"
-  "$PY" -m pip install -q --disable-pip-version-check . 
+  # no build isolation: setup.sh installed scikit-build-core and pybind11, nothing is fetched here
+  "$PY" -m pip install -q --disable-pip-version-check --no-build-isolation .
   FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" "$PY" -m pytest tests/python -q
 fi
 
