@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief flexarm_bench: the cost of the characteristic function and of the eigenvalue search,
-/// stable compound formulation (sec. 3.2) against the plain 4x4 product.
+/// stable compound formulation (sec. 3.2) against the plain 4x4 product; of the exact transfer
+/// function G(s) over 10 000 points and of one design run (the C++ side of pyflexarm's
+/// bindings/python/benchmark.py, which reads these figures by name).
 ///
 /// Prints one figure per line, `name: value unit`, each the median over repeated samples (the
 /// repeat count is chosen so that a figure takes about 0.3 s; --quick: about 0.03 s, for CI
@@ -17,6 +19,9 @@
 #include <vector>
 
 #include "flexarm/chain/characteristic.hpp"
+#include "flexarm/design/design_loop.hpp"
+#include "flexarm/io/spec.hpp"
+#include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/search.hpp"
 
 namespace {
@@ -241,6 +246,46 @@ int main(int argc, char** argv) {
     add(search.name + "_stable_to_plain_ratio", stable_us / plain_us, "x");
     add(search.name + "_plain_roots_found", static_cast<double>(plain_roots.roots.size()), "roots");
     add(search.name + "_plain_roots_within_1e-10", agreeing_roots(plain_roots, stable_roots, 1e-10), "roots");
+  }
+
+  // ---- G(s) of the Fig. 4-1 arm over 10 000 points s = j omega, omega log-spaced in [0.01, 1000]
+  // rad/s and nudged off the undamped eigenvalues: the work of benchmark.py's vectorised call
+  {
+    const std::vector<Sensor> sensors{{SensorKind::joint_angle, 1, 0.0, "angle"}, {SensorKind::joint_rate, 1, 0.0, "rate"}};
+    const std::vector<Actuator> actuators{{ActuatorKind::joint_torque, 1, 0.0, "torque"}};
+    constexpr int n = 10000;
+    std::vector<complex> s(n);
+    for (int k = 0; k < n; ++k)
+      s[static_cast<std::size_t>(k)] = complex(0.0, std::pow(10.0, -2.0 + 5.0 * k / (n - 1)) * (1 + 1e-7));
+    Settings g_settings = settings;
+    g_settings.samples = std::max(3, settings.samples / 3);
+    const double g_ms = 1e3 * median_seconds(g_settings, [&] {
+      for (const complex& sk : s) {
+        const auto g = transfer_function(fig41, sensors, actuators, sk);
+        do_not_optimize(g);
+      }
+    });
+    add("g_fig41_10000_points", g_ms, "ms");
+    add("g_fig41_per_point", 1e3 * g_ms / n, "us");
+  }
+
+  // ---- one design run, Table 4-1 case 2 (flexible: 5 iterations), from the shipped spec
+  {
+    const std::string path = std::string(FLEXARM_EXAMPLES_DIR) + "/specs/case2_flexible.json";
+    try {
+      const ArmSpec spec = load_spec(path);
+      Settings design_settings = settings;
+      design_settings.samples = std::max(3, settings.samples / 3);
+      DesignResult<double> result;
+      const double design_ms = 1e3 * median_seconds(design_settings, [&] {
+        result = design(spec.chain, spec.sensors, spec.actuators, *spec.design);
+        do_not_optimize(result);
+      });
+      add("design_case2", design_ms, "ms");
+      add("design_case2_iterations", static_cast<double>(result.iterations.size() - 1), "iterations");  // [0]: the start
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "flexarm_bench: design_case2 skipped: %s\n", e.what());
+    }
   }
 
   if (json) {

@@ -9,9 +9,11 @@ with --json one JSON object ``{"name": {"value": v, "unit": "u"}, ...}`` like fl
   g_python_loop_*       the same 10 000 points, one Python call each
   g_low_frequency_*     one cheap G(s) (omega = 0.3), per point in one call and per call
   g_call_overhead       what a Python call adds to one G(s) evaluation (their difference)
+  g_*_cpp, *_to_cpp     flexarm_bench's C++ loop over the same 10 000 points, and the ratios
   characteristic_*      one evaluation of D(s) from Python, and flexarm_bench's C++ figure
   search_fig41_10*      the eigenvalue search of flexarm_bench (10 modes), Python and C++
-  design_*              one design run (Table 4-1, case 2), from Python and by the CLI process
+  design_*              one design run (Table 4-1, case 2), from Python, in C++ (flexarm_bench,
+                        in process) and by the CLI process
 
 The C++ figures come from flexarm_bench ($FLEXARM_BENCH, or build/release/apps/flexarm_bench/
 flexarm_bench) and flexarm_design ($FLEXARM_DESIGN, or build/release/apps/flexarm_design)
@@ -160,6 +162,12 @@ def main(argv: list[str] | None = None) -> int:
         cpp_us = cpp["search_fig41_10"]["value"]
         add("search_fig41_10_cpp", cpp_us, "us")
         add("search_fig41_10_python_to_cpp", 1e6 * py_search / cpp_us, "x")
+    # the C++ loop does the work of the vectorised call (n = 10 000 there)
+    if "g_fig41_10000_points" in cpp and n == 10_000:
+        cpp_ms = cpp["g_fig41_10000_points"]["value"]
+        add("g_cpp_10000_points", cpp_ms, "ms")
+        add("g_vectorised_to_cpp", 1e3 * vectorised / cpp_ms, "x")
+        add("g_python_loop_to_cpp", 1e3 * loop / cpp_ms, "x")
 
     # ---- one design run (Table 4-1, case 2: 5 iterations)
     spec_file = ROOT / "examples" / "specs" / "case2_flexible.json"
@@ -173,6 +181,10 @@ def main(argv: list[str] | None = None) -> int:
         cli = find_binary(
             "FLEXARM_DESIGN", "build/release/apps/flexarm_design", "build/release/apps/flexarm_design/flexarm_design"
         )
+        if "design_case2" in cpp:
+            cpp_ms = cpp["design_case2"]["value"]
+            add("design_case2_cpp", cpp_ms, "ms")
+            add("design_case2_python_to_cpp", 1e3 * py_design / cpp_ms, "x")
         if cli is not None and current_cli(cli):
 
             def run_cli() -> None:
