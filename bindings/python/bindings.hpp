@@ -43,6 +43,7 @@ void bind_modal(py::module_& m);      // FitOptions, ModalModel, build_modal_mod
 void bind_control(py::module_& m);    // PolePlacement, place_poles
 void bind_design(py::module_& m);     // DesignSpec, DesignResult, design
 void bind_io(py::module_& m);         // ArmSpec, parse_spec, load_spec, analyze, reports
+void bind_sizing(py::module_& m);     // Material, Arm, SizingProblem, size_arm, sizing specs (sec. 2)
 
 /// A 1-D complex128 array holding a copy of `values`.
 inline py::array_t<std::complex<double>> to_array(const std::vector<complex>& values) {

@@ -34,4 +34,5 @@ non-convergence is a ``Status`` on the result, never an exception.
   bind_control(m);
   bind_design(m);
   bind_io(m);
+  bind_sizing(m);
 }

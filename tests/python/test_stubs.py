@@ -85,10 +85,10 @@ def test_class_members_match_the_stubs() -> None:
 
 def test_the_package_re_exports_the_core() -> None:
     for name in dir(_core):
-        if public(name) and name != "load_spec":
+        if public(name) and name not in ("load_spec", "load_sizing_spec"):
             assert getattr(fa, name) is getattr(_core, name)
     assert set(fa.__all__) >= {n for n in dir(_core) if public(n)}
-    assert {"load_spec", "spec_from_dict", "plot"} <= set(fa.__all__)
+    assert {"load_spec", "spec_from_dict", "load_sizing_spec", "sizing_spec_from_dict", "plot"} <= set(fa.__all__)
     assert resources.files("pyflexarm").joinpath("py.typed").is_file()
 
 
@@ -105,7 +105,7 @@ def documented_callables() -> list[tuple[str, object]]:
                     out.append((f"{name}.{member}", value))
         elif callable(obj):
             out.append((name, obj))
-    for name in ("load_spec", "spec_from_dict"):
+    for name in ("load_spec", "spec_from_dict", "load_sizing_spec", "sizing_spec_from_dict"):
         out.append((f"pyflexarm.{name}", getattr(fa, name)))
     return out
 

@@ -14,6 +14,10 @@ Quick start::
     result = fa.design(spec.chain, spec.sensors, spec.actuators, spec.design)
     print(result.status, result.position_gain, result.velocity_gain)
 
+    # sec. 2: strength- versus stiffness-limited sizing of the Fig. 2-1 arm
+    sizing = fa.size_arm(fa.SizingProblem(fa.Arm(1.4, 10.0), servo_bandwidth=2 * 3.1416 * 10))
+    print(sizing.strength.radius, sizing.stiffness.radius, sizing.angle_stiffness)
+
 Conventions: the state at a station is ``[-w, psi, M, V]`` (include/flexarm/types.hpp);
 ``s`` is the Laplace variable (1/time). Bad input raises ``ValueError`` (``InvalidArgument``)
 naming the field; non-convergence is a ``Status`` on the result. ``pyflexarm.plot`` draws
@@ -32,7 +36,8 @@ from ._core import *  # noqa: F403  (re-export: names match the C++ API one for 
 from ._core import __version__
 
 __all__ = sorted(
-    [name for name in dir(_core) if not name.startswith("_")] + ["load_spec", "spec_from_dict", "plot"]
+    [name for name in dir(_core) if not name.startswith("_")]
+    + ["load_spec", "spec_from_dict", "load_sizing_spec", "sizing_spec_from_dict", "plot"]
 )
 
 
@@ -115,6 +120,53 @@ def spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> ArmSpec:  #
     """
     _check_finite(spec, "")
     return _core.parse_spec(json.dumps(spec, default=_to_json), origin)
+
+
+def load_sizing_spec(path: str | os.PathLike[str]) -> SizingSpec:  # noqa: F405
+    """Read and parse a sizing spec file (sec. 2), as ``flexarm_design sizing`` does.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The spec file (the schema of docs/sizing.md); "-" reads standard input.
+
+    Returns
+    -------
+    SizingSpec
+        The validated spec: the arm, the motion, the stiffness requirement, the sweep.
+
+    Raises
+    ------
+    ValueError
+        For an unreadable path, or with a JSON pointer to the offending field
+        (``/arm/length: must be positive``).
+    """
+    return _core.load_sizing_spec(os.fspath(path))
+
+
+def sizing_spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> SizingSpec:  # noqa: F405
+    """Parse a sizing spec given as a Python mapping, checked exactly as a file would be.
+
+    Parameters
+    ----------
+    spec : Mapping
+        The JSON document of docs/sizing.md as dicts and lists (numpy values allowed).
+    origin : str, optional
+        Names the source in messages and is the default spec name.
+
+    Returns
+    -------
+    SizingSpec
+
+    Raises
+    ------
+    ValueError
+        With a JSON pointer to the offending field, e.g. ``/arm/length: must be positive``.
+    TypeError
+        For values that have no JSON form.
+    """
+    _check_finite(spec, "")
+    return _core.parse_sizing_spec(json.dumps(spec, default=_to_json), origin)
 
 
 def __getattr__(name: str) -> Any:

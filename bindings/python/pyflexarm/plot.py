@@ -5,6 +5,8 @@
 - `pole_convergence`: the dominant pole over the design iterations in the complex plane
   (Fig. 4-2).
 - `bode`: magnitude and phase of the exact ``G(j omega)`` against the modal model's.
+- `speed_penalty`: the sizing sweep of sec. 2 (Fig. 2-2): the speed ratio of the
+  stiffness-limited arm against arm length, one curve per material and payload.
 
 Every function draws into given axes or new ones and returns them; nothing is shown or saved
 (call ``fig.savefig``). matplotlib is imported when a function is called, so importing this
@@ -22,7 +24,7 @@ from . import _core
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["bode", "modes", "mode_shapes", "pole_convergence"]
+__all__ = ["bode", "modes", "mode_shapes", "pole_convergence", "speed_penalty"]
 
 
 def _pyplot() -> Any:
@@ -246,3 +248,50 @@ def bode(
     names = f"{sensors[output].kind} / {actuators[input].kind}"
     mag.set_title(f"{title}: {names}" if title else names)
     return mag, phase
+
+
+def speed_penalty(
+    sweep: _core.SizingStudy | Sequence[_core.SweepPoint],
+    *,
+    ax: Axes | None = None,
+    title: str | None = None,
+) -> Axes:
+    """The speed penalty of stiffness over strength sizing against arm length (Fig. 2-2).
+
+    Parameters
+    ----------
+    sweep : SizingStudy or sequence of SweepPoint
+        From `run_sizing_study` (all its materials) or `sizing_sweep`. Points whose sizing did
+        not converge are left out.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default: a new figure).
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        theta/T^2 of the stiffness-limited arm over that of the strength-limited one (the
+        actuator sized for the latter; dimensionless) against L (m), one line per
+        (material, payload); 1 means stiffness costs nothing.
+    """
+    points = [p for family in sweep.sweep for p in family] if isinstance(sweep, _core.SizingStudy) else list(sweep)
+    curves: dict[tuple[str, float], list[tuple[float, float]]] = {}
+    for p in points:
+        if p.result.status == _core.Status.converged:
+            curves.setdefault((p.material, p.payload_mass), []).append((p.length, p.result.speed_ratio))
+    ax = _axes(ax)
+    materials = sorted({m for m, _ in curves})
+    styles = ["-", "--", ":", "-."]
+    for (material, payload), pts in sorted(curves.items()):
+        pts.sort()
+        lengths, ratios = zip(*pts)
+        style = styles[materials.index(material) % len(styles)]
+        ax.plot(lengths, ratios, style, marker="o", markersize=3, label=f"{material}, {payload:g} kg")
+    ax.axhline(1.0, color="0.6", linewidth=0.5)
+    ax.set_xlabel("arm length L (m)")
+    ax.set_ylabel("speed ratio (stiffness / strength limited)")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title(title or "speed penalty of stiffness sizing (Fig. 2-2)")
+    ax.legend(fontsize="small")
+    return ax
