@@ -180,3 +180,25 @@ TEST_CASE("muller reports non-finite values as failed, without crashing", "[root
   auto inf_scale = [&](const complex& s) { return std::abs(s) > 1.2 ? Scaled{complex(1, 0), inf} : Scaled{s - 3.0, 0.0}; };
   CHECK(muller<double>(inf_scale, complex(0.1), complex(0.5), complex(0.9)).status == Status::failed);
 }
+
+TEST_CASE("muller stops as diverged once an iterate leaves max_distance of the start", "[roots][muller]") {
+  // the only root is at 10: from seeds near 0 the iteration must travel ~10 to reach it
+  const Polynomial p{{complex(10, 0)}};
+  const complex x0(-0.1, 0), x1(0.1, 0), x2(0, 0.1);
+  MullerOptions<double> free_run;
+  const auto unbounded = muller<double>(p, x0, x1, x2, free_run);
+  REQUIRE(unbounded.status == Status::converged);
+  CHECK(std::abs(unbounded.root - complex(10, 0)) < 1e-12);  // a linear function: exact to rounding
+
+  MullerOptions<double> confined;
+  confined.max_distance = 1.0;
+  const auto bounded = muller<double>(p, x0, x1, x2, confined);
+  CHECK(bounded.status == Status::diverged);
+  CHECK(std::abs(bounded.root - x2) <= 1.0);  // it reports the last iterate inside the disc
+  CHECK(bounded.iterations <= 2);             // and gives up at the first step outside
+
+  confined.max_distance = 20.0;  // a disc that holds the root changes nothing
+  const auto roomy = muller<double>(p, x0, x1, x2, confined);
+  CHECK(roomy.status == Status::converged);
+  CHECK(roomy.root == unbounded.root);
+}

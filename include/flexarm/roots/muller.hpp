@@ -22,6 +22,10 @@ struct MullerOptions {
   /// Largest step (0 = no limit): keeps the iteration near its starting point, so a search
   /// that seeds it densely finds nearby roots rather than wandering to distant ones.
   Scalar max_step = Scalar(0);
+  /// Largest distance of an iterate from the starting point x2 (0 = no limit): an iteration that
+  /// leaves this disc stops as diverged at once, so a search whose seeds each cover their own
+  /// neighbourhood spends no evaluations on a run that has wandered off to another seed's roots.
+  Scalar max_distance = Scalar(0);
 };
 
 template <class Scalar>
@@ -38,7 +42,8 @@ struct MullerResult {
 /// magnitude. Where the parabola degenerates, a secant step is taken.
 /// Stopping rules: |step| <= relative_tolerance |s| + absolute_tolerance (converged); f(s) == 0
 /// exactly (converged); once |step| < 1e-9 |s|, a step that fails to shrink means rounding noise
-/// has been reached (converged); non-finite values (failed); max_iterations (max_iterations).
+/// has been reached (converged); non-finite values (failed); an iterate beyond max_distance of
+/// x2 (diverged); max_iterations (max_iterations).
 template <class Scalar, class F>
 MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Complex<Scalar> x2,
                             const MullerOptions<Scalar>& options = {}) {
@@ -47,6 +52,7 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
   using std::sqrt;
   using C = Complex<Scalar>;
   ScaledComplex<Scalar> g0 = f(x0), g1 = f(x1), g2 = f(x2);
+  const C start = x2;
   MullerResult<Scalar> result;
   Scalar previous_step = std::numeric_limits<Scalar>::infinity();
   for (int it = 1; it <= options.max_iterations; ++it) {
@@ -86,6 +92,11 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
     if (!std::isfinite(static_cast<double>(abs(x3)))) {
       result.root = x2;
       result.status = Status::failed;
+      return result;
+    }
+    if (options.max_distance > Scalar(0) && abs(x3 - start) > options.max_distance) {
+      result.root = x2;
+      result.status = Status::diverged;
       return result;
     }
     x0 = x1;

@@ -107,25 +107,35 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     }
   }
   std::vector<C> found;  // upper half plane and real axis, excluding the origin
+  // f(s) / (s^z prod over `nearby` of (s - r)(s - conj r)): the found roots divided out. The
+  // factors are multiplied (a conjugate pair is one product, (s - Re r)^2 + (Im r)^2) and divided
+  // once; the product is rescaled by a power of two whenever it leaves [2^-300, 2^300], so it can
+  // neither overflow nor underflow, and the scale goes into the log scale.
   auto deflated = [&](const C& s, const std::vector<C>& nearby) {
     ScaledComplex<Scalar> v = raw(s);
-    C factor(1);
-    Scalar log_factor = 0;
-    auto divide = [&](const C& d) {
-      factor /= d;
-      const Scalar m = abs(factor);
-      if (m > Scalar(1e100) || m < Scalar(1e-100)) {
-        log_factor += log(m);
-        factor /= m;
+    C product(1);
+    int exponent = 0;  // product x 2^exponent is the true product
+    auto multiply = [&](const C& d) {
+      product *= d;
+      const Scalar size = std::max(abs(product.real()), abs(product.imag()));
+      if (size > Scalar(0x1p300) || (size < Scalar(0x1p-300) && size > Scalar(0))) {
+        int e = 0;
+        std::frexp(static_cast<double>(size), &e);
+        product = C(std::ldexp(product.real(), -e), std::ldexp(product.imag(), -e));
+        exponent += e;
       }
     };
-    for (int k = 0; k < zero_multiplicity; ++k) divide(s);
+    for (int k = 0; k < zero_multiplicity; ++k) multiply(s);
     for (const C& r : nearby) {
-      divide(s - r);
-      if (abs(r.imag()) > 0) divide(s - std::conj(r));
+      if (r.imag() == Scalar(0)) {
+        multiply(s - r);
+      } else {
+        const C d = s - r.real();
+        multiply(d * d + r.imag() * r.imag());
+      }
     }
-    v.mantissa *= factor;
-    v.log_scale += log_factor;
+    v.mantissa /= product;
+    v.log_scale -= Scalar(exponent) * Scalar(0.69314718055994530941723212145817657L);
     return v;
   };
   auto is_new = [&](const C& r) {
@@ -133,13 +143,19 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
       if (abs(r - q) <= options.duplicate_tolerance * std::max(abs(r), omega1 * Scalar(1e-12))) return false;
     return true;
   };
-  auto run_from = [&](const C& seed, const C& direction, Scalar h) {
-    // deflate by the found roots nearest to the seed (far ones barely change f locally)
-    std::vector<C> nearby = found;
-    std::sort(nearby.begin(), nearby.end(), [&](const C& a, const C& b) { return abs(a - seed) < abs(b - seed); });
-    if (nearby.size() > 16) nearby.resize(16);
+  // One Muller run from `seed`, deflated by the roots found so far within its range (so it cannot
+  // return to one) and confined to |s - seed| <= reach: each seed covers its own neighbourhood, and a run that
+  // wanders off to another seed's roots stops at once instead of converging far away.
+  std::vector<C> nearby;
+  auto run_from = [&](const C& seed, const C& direction, Scalar h, Scalar reach) {
+    // roots beyond twice the reach cannot be reached and barely shape f near the seed
+    nearby.clear();
+    for (const C& r : found)
+      if (abs(r - seed) <= Scalar(2) * reach || abs(std::conj(r) - seed) <= Scalar(2) * reach) nearby.push_back(r);
     auto f = [&](const C& s) { return deflated(s, nearby); };
-    auto r = muller<Scalar>(f, seed - h * direction, seed + h * direction, seed, options.muller);
+    MullerOptions<Scalar> muller_options = options.muller;
+    if (muller_options.max_distance == Scalar(0)) muller_options.max_distance = reach;
+    auto r = muller<Scalar>(f, seed - h * direction, seed + h * direction, seed, muller_options);
     if (r.status != Status::converged) return;
     C root = r.root;
     // a genuine root: |f| there is far below |f| a little way off (rules out Muller stopping on
@@ -164,20 +180,21 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     if (seeded_to == 0) {
       for (int k = 8; k >= 1; --k) {  // near the origin: soft joints and nearly rigid modes
         const Scalar w = omega1 * pow(Scalar(10), Scalar(-k));
-        run_from(C(0, w), C(0, 1), w / 4);
-        run_from(C(-w, 0), C(1, 0), w / 4);
+        run_from(C(0, w), C(0, 1), w / 4, Scalar(10) * w);  // reach: up to the next decade's seed
+        run_from(C(-w, 0), C(1, 0), w / 4, Scalar(10) * w);
       }
     }
     for (int j = seeded_to + 1; j <= j_max; ++j) {
       const Scalar w = omega_at(Scalar(j) / 2);
       const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
-      run_from(C(0, w), C(0, 1), spacing / 4);
+      // reach: damped roots of about this |s| too, but at most a few seeds' spacings
+      run_from(C(0, w), C(0, 1), spacing / 4, std::min(w, Scalar(8) * spacing));
     }
     // real roots (overdamped or unstable) are few: log-spaced seeds, four per decade
     for (Scalar w = std::max(omega1, omega_at(Scalar(seeded_to) / 2)); w <= omega_at(Scalar(j_max) / 2);
          w *= Scalar(1.7782794100389228)) {
-      run_from(C(-w, 0), C(1, 0), w / 8);
-      run_from(C(w, 0), C(1, 0), w / 8);
+      run_from(C(-w, 0), C(1, 0), w / 8, w);
+      run_from(C(w, 0), C(1, 0), w / 8, w);
     }
     seeded_to = std::max(seeded_to, j_max);
 
@@ -224,7 +241,7 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     const Scalar radius = (abs(all[n - 1]) + abs(all[n])) / 2;
     RootCountOptions<Scalar> count_options;
     // the phase winds once per root inside and about once per pi of beta_total along the arc
-    count_options.initial_samples = 32 + 8 * static_cast<int>(n) + static_cast<int>(8 * g * std::sqrt(static_cast<double>(radius)));
+    count_options.initial_samples = 32 + 4 * static_cast<int>(n) + static_cast<int>(4 * g * std::sqrt(static_cast<double>(radius)));
     const auto counted = count_roots_in_disc<Scalar>(raw, C(0), radius, true, count_options);
     out.radius = radius;
     out.found_in_disc = static_cast<int>(n);
@@ -247,7 +264,7 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
         const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
         for (int a = 1; a <= 7; ++a) {
           const Scalar angle = pi * Scalar(a) / Scalar(8);
-          run_from(w * C(std::cos(angle), std::sin(angle)), C(0, 1), spacing / 4);
+          run_from(w * C(std::cos(angle), std::sin(angle)), C(0, 1), spacing / 4, w / 2);
         }
       }
       grid_done = true;
