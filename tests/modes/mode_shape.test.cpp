@@ -54,3 +54,20 @@ TEST_CASE("mode shapes of a pinned-pinned beam are normalised by slope", "[modes
   // psi = -w' = -pi cos(pi x) / pi at x = 0 after normalising psi to 1 there
   for (const auto& p : shape.samples) CHECK(std::abs(p.state(kPsi) - std::cos(3.141592653589793 * p.z)) < 1e-9);
 }
+
+TEST_CASE("an exactly singular A(lambda) still gives its null vector (the SVD fallback)", "[modes]") {
+  // a free joint (k = 0) at s = 0: the outboard beam turns rigidly about the joint. The elimination
+  // meets an exactly zero pivot here (entries at s = 0 are exact), so this takes the SVD path;
+  // the checks hold on either path.
+  const Chain arm({Beam{0.5, 1, 1}, RotaryJoint{0, 0, 0, 0, true}, Beam{0.5, 1, 1}}, Boundary::clamped, Boundary::free);
+  const auto shape = mode_shape(arm, complex(0, 0), 5);
+  CHECK(shape.residual < 1e-14);  // rounding of |A| |x| (observed 1.5e-16)
+  // w = 0 inboard, w = (z - 0.5) / 0.5 outboard (tip normalised to 1), psi = -w' = -2 there
+  for (const auto& p : shape.samples) {
+    const double w = p.element == 0 ? 0.0 : (p.z - 0.5) / 0.5;
+    INFO("z " << p.z);
+    CHECK(std::abs(-p.state(kMinusW) - w) < 1e-13);
+    CHECK(std::abs(p.state(kMoment)) < 1e-13);
+  }
+  CHECK(std::abs(shape.joint_angles[1] - complex(-2, 0)) < 1e-13);  // psi jumps by theta, 0 -> -2
+}

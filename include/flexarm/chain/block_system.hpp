@@ -8,6 +8,9 @@
 /// so no matrix entry exceeds cosh(1.5) and partial-pivoting LU is stable (multiple shooting).
 /// Rotary joints keep their angle theta as an unknown with the equation k_eff theta - M = tau,
 /// so a zero or tiny stiffness is harmless (no 1/k anywhere).
+/// Each piece's equations couple only its two end nodes (and its theta), so with the columns in
+/// chain order A(s) is a band matrix and is solved by a band LU with the pivots of dense partial
+/// pivoting (detail/banded_lu.hpp): O(n) instead of O(n^3) at a few hundred unknowns.
 #pragma once
 
 #include <Eigen/Dense>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "flexarm/chain/chain.hpp"
+#include "flexarm/detail/banded_lu.hpp"
 #include "flexarm/response/ports.hpp"
 #include "flexarm/types.hpp"
 
@@ -106,6 +110,14 @@ class BlockSystem {
     size_ = n_state + joint_count_;
     for (auto& p : pieces_)
       if (p.kind == Piece::joint) p.joint_unknown = n_state + p.joint_unknown;
+    // chain order: node p's states, then the theta of piece p if it is a joint, then node p + 1
+    chain_column_.resize(static_cast<std::size_t>(size_));
+    int column = 0;
+    for (std::size_t n = 0; n < nodes_.size(); ++n) {
+      for (int k = 0; k < 4; ++k) chain_column_[4 * n + static_cast<std::size_t>(k)] = column++;
+      if (n < pieces_.size() && pieces_[n].kind == Piece::joint)
+        chain_column_[static_cast<std::size_t>(pieces_[n].joint_unknown)] = column++;
+    }
   }
 
   int size() const { return size_; }
@@ -113,35 +125,77 @@ class BlockSystem {
   const std::vector<Piece>& pieces() const { return pieces_; }
   const C& s() const { return s_; }
 
-  /// The square system matrix A(s): left BC (2 rows), 4 rows per piece (+1 per joint), right BC.
+  /// The square system matrix A(s), dense: left BC (2 rows), 4 rows per piece (+1 per joint),
+  /// right BC. Columns in the public layout (4 node + k, then the joint angles).
   Matrix matrix() const {
     Matrix a = Matrix::Zero(size_, size_);
-    int row = 0;
-    for (int c : constrained_states(chain_->left())) a(row++, c) = C(1);
-    for (std::size_t p = 0; p < pieces_.size(); ++p) {
-      const int left = 4 * static_cast<int>(p), right = left + 4;
-      const Piece& pc = pieces_[p];
-      for (int i = 0; i < 4; ++i) {
-        a(row + i, right + i) = C(1);
-        if (pc.kind == Piece::transfer) {
-          for (int k = 0; k < 4; ++k) a(row + i, left + k) = -pc.t(i, k);
-        } else {
-          a(row + i, left + i) = C(-1);
-        }
-      }
-      if (pc.kind == Piece::joint) {
-        a(row + kPsi, pc.joint_unknown) = C(-1);  // psi_right = psi_left + theta
-        row += 4;
-        a(row, pc.joint_unknown) = pc.k_eff;  // k_eff theta - M = tau
-        a(row, left + kMoment) = C(-1);
-        row += 1;
-      } else {
-        row += 4;
-      }
-    }
-    const int last = 4 * static_cast<int>(pieces_.size());
-    for (int c : constrained_states(chain_->right())) a(row++, last + c) = C(1);
+    for_each_entry([&](int row, int col, const C& value) { a(row, col) += value; });
     return a;
+  }
+
+  /// Column of unknown `unknown` (public layout) in the chain order of banded(): every joint's
+  /// theta sits between the states of the nodes on either side of it.
+  int chain_column(int unknown) const { return chain_column_[static_cast<std::size_t>(unknown)]; }
+
+  /// A(s) with its columns in chain order (chain_column): each piece's rows then touch only
+  /// neighbouring columns, so A is banded (at most 5 sub- and 3 super-diagonals).
+  BandMatrix<Scalar> banded() const {
+    int kl = 0, ku = 0;
+    for_each_entry([&](int row, int col, const C&) {
+      const int c = chain_column(col);
+      kl = std::max(kl, row - c);
+      ku = std::max(ku, c - row);
+    });
+    BandMatrix<Scalar> band(size_, kl, ku);
+    for_each_entry([&](int row, int col, const C& value) { band(row, chain_column(col)) += value; });
+    return band;
+  }
+
+  /// The banded LU of A(s); solve() takes and returns the public layout (theta at the end).
+  class Factorization {
+   public:
+    explicit Factorization(const BlockSystem& sys) : sys_(&sys), lu_(sys.banded()) {}
+    /// First exactly zero pivot (A(s) singular to working precision), -1 if none.
+    int first_zero_pivot() const { return lu_.first_zero_pivot(); }
+    /// X with A X = B.
+    template <class Derived>
+    typename Derived::PlainObject solve(const Eigen::MatrixBase<Derived>& b) const {
+      // rows are not permuted, so B goes in as it is; the solution comes out in chain order
+      typename Derived::PlainObject chain_x = b;
+      lu_.solve_in_place(chain_x);
+      typename Derived::PlainObject x(b.rows(), b.cols());
+      for (int u = 0; u < sys_->size(); ++u) x.row(u) = chain_x.row(sys_->chain_column(u));
+      return x;
+    }
+
+   private:
+    const BlockSystem* sys_;  // for the column order; the system outlives its factorisation
+    BandedLU<Scalar> lu_;
+  };
+  Factorization factorize() const { return Factorization(*this); }
+
+  /// A(s) x.
+  Vector multiply(const Vector& x) const {
+    Vector y = Vector::Zero(size_);
+    for_each_entry([&](int row, int col, const C& value) { y(row) += value * x(col); });
+    return y;
+  }
+
+  /// max |A_ij|.
+  Scalar max_abs_entry() const {
+    using std::sqrt;
+    // of |A_ij|^2: one sqrt instead of a hypot per entry (the entries stay far inside 1e+-154)
+    Scalar largest = 0;
+    for_each_entry([&](int, int, const C& value) { largest = std::max(largest, std::norm(value)); });
+    return sqrt(largest);
+  }
+
+  /// The Frobenius norm of A(s) (Eigen's norm() of matrix()).
+  Scalar frobenius_norm() const {
+    using std::sqrt;
+    Scalar sum = 0;
+    for_each_entry([&](int, int, const C& value) { sum += std::norm(value); });
+    return sqrt(sum);
   }
 
   /// Right-hand side for a unit input of actuator a.
@@ -206,11 +260,44 @@ class BlockSystem {
   }
 
  private:
+  /// Calls f(row, column, value) once for every entry of A(s) that is not structurally zero,
+  /// columns in the public layout: the one statement of the equations, read by matrix(),
+  /// banded(), multiply() and the norms.
+  template <class F>
+  void for_each_entry(F&& f) const {
+    int row = 0;
+    for (int c : constrained_states(chain_->left())) f(row++, c, C(1));
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      const int left = 4 * static_cast<int>(p), right = left + 4;
+      const Piece& pc = pieces_[p];
+      for (int i = 0; i < 4; ++i) {
+        f(row + i, right + i, C(1));
+        if (pc.kind == Piece::transfer) {
+          for (int k = 0; k < 4; ++k) f(row + i, left + k, -pc.t(i, k));
+        } else {
+          f(row + i, left + i, C(-1));
+        }
+      }
+      if (pc.kind == Piece::joint) {
+        f(row + kPsi, pc.joint_unknown, C(-1));  // psi_right = psi_left + theta
+        row += 4;
+        f(row, pc.joint_unknown, pc.k_eff);  // k_eff theta - M = tau
+        f(row, left + kMoment, C(-1));
+        row += 1;
+      } else {
+        row += 4;
+      }
+    }
+    const int last = 4 * static_cast<int>(pieces_.size());
+    for (int c : constrained_states(chain_->right())) f(row++, last + c, C(1));
+  }
+
   const BasicChain<Scalar>* chain_;
   C s_;
   std::vector<Piece> pieces_;
   std::vector<Node> nodes_;
   std::vector<int> load_piece_;
+  std::vector<int> chain_column_;  // public unknown -> column of banded()
   int joint_count_ = 0;
   int size_ = 0;
 };

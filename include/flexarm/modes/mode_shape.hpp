@@ -35,29 +35,29 @@ struct ModeShape {
 
 namespace detail {
 
-/// Null vector of the block system at an eigenvalue by inverse iteration (two LU solves with a
-/// fixed start vector). Partial-pivoting LU of A(lambda) is accurate for this: the error in the
-/// root only makes A nearly singular, and inverse iteration converges to the null vector at
-/// the rate |sigma_min / sigma_next|.
+/// Null vector of the block system at an eigenvalue by inverse iteration (three solves with a
+/// fixed start vector, one banded LU). Partial-pivoting LU of A(lambda) is accurate for this: the
+/// error in the root only makes A nearly singular, and inverse iteration converges to the null
+/// vector at the rate |sigma_min / sigma_next|. `residual` is |A x| / (|A|_F |x|).
 template <class Scalar>
-Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> null_vector(
-    const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a, Scalar& residual) {
+Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> null_vector(const BlockSystem<Scalar>& sys, Scalar& residual) {
   using V = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>;
-  const int n = static_cast<int>(a.rows());
+  const int n = sys.size();
   V x(n);
   for (int i = 0; i < n; ++i) x(i) = Complex<Scalar>(Scalar(1) + Scalar(i % 7) / Scalar(7), Scalar(i % 3) / Scalar(5));
-  Eigen::PartialPivLU<Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>> lu(a);
-  for (int it = 0; it < 3; ++it) {
+  const auto lu = sys.factorize();
+  bool exactly_singular = lu.first_zero_pivot() >= 0;
+  for (int it = 0; it < 3 && !exactly_singular; ++it) {
     V y = lu.solve(x);
-    if (!y.allFinite() || y.norm() == Scalar(0)) {
-      // an exactly singular pivot: fall back to the SVD (slower, same answer)
-      Eigen::JacobiSVD<Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>> svd(a, Eigen::ComputeFullV);
-      x = svd.matrixV().col(n - 1);
-      break;
-    }
-    x = y / y.norm();
+    exactly_singular = !y.allFinite() || y.norm() == Scalar(0);
+    if (!exactly_singular) x = y / y.norm();
   }
-  residual = (a * x).norm() / (a.norm() * x.norm());
+  if (exactly_singular) {
+    // an exactly singular pivot: fall back to the SVD of the dense matrix (slower, same answer)
+    Eigen::JacobiSVD<Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>> svd(sys.matrix(), Eigen::ComputeFullV);
+    x = svd.matrixV().col(n - 1);
+  }
+  residual = sys.multiply(x).norm() / (sys.frobenius_norm() * x.norm());
   return x;
 }
 
@@ -97,7 +97,7 @@ ModeShape<Scalar> mode_shape(const BasicChain<Scalar>& chain, const Complex<Scal
   detail::BlockSystem<Scalar> sys(chain, lambda);
   ModeShape<Scalar> out;
   out.eigenvalue = lambda;
-  auto x = detail::null_vector<Scalar>(sys.matrix(), out.residual);
+  auto x = detail::null_vector<Scalar>(sys, out.residual);
 
   detail::normalize_mode(sys, x);
 
@@ -142,7 +142,7 @@ Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> mode_outputs(const BasicChain<
     if (s.kind == SensorKind::deflection || s.kind == SensorKind::slope) points.push_back({s.element, s.position});
   detail::BlockSystem<Scalar> sys(chain, lambda, points);
   Scalar res = 0;
-  auto x = detail::null_vector<Scalar>(sys.matrix(), res);
+  auto x = detail::null_vector<Scalar>(sys, res);
   if (residual) *residual = res;
   detail::normalize_mode(sys, x);
   Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> c(static_cast<int>(sensors.size()));

@@ -35,12 +35,16 @@ ComplexMatrix<Scalar> transfer_function(const BasicChain<Scalar>& chain, const s
   detail::BlockSystem<Scalar> sys(chain, s, points, loads);
   ComplexMatrix<Scalar> rhs(sys.size(), static_cast<int>(actuators.size()));
   for (std::size_t k = 0; k < actuators.size(); ++k) rhs.col(static_cast<int>(k)) = sys.input(actuators[k]);
-  const ComplexMatrix<Scalar> a = sys.matrix();
-  Eigen::PartialPivLU<ComplexMatrix<Scalar>> lu(a);
+  const auto lu = sys.factorize();  // banded LU: O(size) work instead of O(size^3)
   const ComplexMatrix<Scalar> x = lu.solve(rhs);
   // an eigenvalue makes A singular: the solution blows up or the pivots vanish
-  const Scalar growth = x.cwiseAbs().maxCoeff() * a.cwiseAbs().maxCoeff() / std::max(rhs.cwiseAbs().maxCoeff(), Scalar(1e-300));
-  FLEXARM_CHECK(x.allFinite() && growth < Scalar(1) / (Scalar(16) * NumericTraits<Scalar>::epsilon()), "s",
+  // (max |.| from max |.|^2: one sqrt, not a hypot per entry)
+  using std::sqrt;
+  const Scalar growth =
+      sqrt(x.cwiseAbs2().maxCoeff()) * sys.max_abs_entry() / std::max(sqrt(rhs.cwiseAbs2().maxCoeff()), Scalar(1e-300));
+  FLEXARM_CHECK(lu.first_zero_pivot() < 0 && x.allFinite() &&
+                    growth < Scalar(1) / (Scalar(16) * NumericTraits<Scalar>::epsilon()),
+                "s",
                 "G(s) is evaluated at an eigenvalue of the chain (s = " << s.real() << (s.imag() < 0 ? " - " : " + ")
                                                                           << std::abs(s.imag()) << "i)");
   ComplexMatrix<Scalar> g(static_cast<int>(sensors.size()), static_cast<int>(actuators.size()));
