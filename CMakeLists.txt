@@ -37,6 +37,7 @@ target_compile_features(flexarm INTERFACE cxx_std_17)
 
 # JSON specs and reports: compiled.
 add_library(flexarm_io
+  src/io/json_reader.cpp
   src/io/spec_json.cpp
   src/io/report_json.cpp
   src/io/sizing_json.cpp

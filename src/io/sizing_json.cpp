@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_reader.hpp"
+
 namespace flexarm {
 namespace {
 
@@ -25,218 +27,7 @@ using ojson = nlohmann::ordered_json;
 
 constexpr double kPi = 3.14159265358979323846;
 
-[[noreturn]] void fail(const std::string& pointer, const std::string& message) {
-  throw invalid_argument(pointer + ": " + message);
-}
-
-std::string child(const std::string& pointer, const std::string& key) {
-  std::string t;
-  for (char c : key) t += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
-  return pointer + "/" + t;
-}
-std::string child(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
-
-std::string printable(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) out += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------------
-// A SAX handler that builds the DOM and tracks the pointer being read, so that duplicate keys,
-// numbers overflowing a double (1e999) and excessive nesting are reported at their field.
-
-class DomBuilder {
- public:
-  json root;
-  std::string error;
-  std::string parse_failure;
-  int parse_failure_id = 0;
-  std::string failure_path;
-
-  bool null() { return put(json(nullptr)); }
-  bool boolean(bool v) { return put(json(v)); }
-  bool number_integer(json::number_integer_t v) { return put(json(v)); }
-  bool number_unsigned(json::number_unsigned_t v) { return put(json(v)); }
-  bool number_float(json::number_float_t v, const json::string_t& /*text*/) { return put(json(v)); }
-  bool string(json::string_t& v) { return put(json(std::move(v))); }
-  bool binary(json::binary_t& v) { return put(json::binary(std::move(v))); }
-  bool start_object(std::size_t /*n*/) { return open(json::object()); }
-  bool start_array(std::size_t /*n*/) { return open(json::array()); }
-  bool end_object() { return close(); }
-  bool end_array() { return close(); }
-  bool key(json::string_t& k) {
-    if (frames_.back().value->contains(k)) {
-      error = child(path_to(frames_.size() - 1), k) + ": duplicate key";
-      return false;
-    }
-    frames_.back().key = k;
-    return true;
-  }
-  bool parse_error(std::size_t /*pos*/, const std::string& /*token*/, const nlohmann::detail::exception& ex) {
-    parse_failure = ex.what();
-    parse_failure_id = ex.id;
-    failure_path = path_to(frames_.size());
-    return false;
-  }
-
- private:
-  struct Frame {
-    json* value;
-    std::string key;
-  };
-  std::vector<Frame> frames_;
-
-  std::string path_to(std::size_t depth) const {
-    std::string p;
-    for (std::size_t i = 0; i < depth; ++i) {
-      const auto& f = frames_[i];
-      if (f.value->is_object())
-        p = child(p, f.key);
-      else
-        p = child(p, f.value->size() - (i + 1 < frames_.size() ? 1 : 0));
-    }
-    return p;
-  }
-  json* place(json&& v) {
-    if (frames_.empty()) {
-      root = std::move(v);
-      return &root;
-    }
-    json& top = *frames_.back().value;
-    if (top.is_array()) {
-      top.push_back(std::move(v));
-      return &top.back();
-    }
-    json& slot = top[frames_.back().key];
-    slot = std::move(v);
-    return &slot;
-  }
-  bool put(json&& v) {
-    place(std::move(v));
-    return true;
-  }
-  bool open(json&& container) {
-    if (static_cast<int>(frames_.size()) >= SizingSpecLimits::max_nesting) {
-      error = (frames_.empty() ? std::string("/") : path_to(frames_.size())) + ": nested deeper than " +
-              std::to_string(SizingSpecLimits::max_nesting) + " levels";
-      return false;
-    }
-    json* p = place(std::move(container));
-    frames_.push_back({p, {}});
-    return true;
-  }
-  bool close() {
-    frames_.pop_back();
-    return true;
-  }
-};
-
-std::string strip_nlohmann_prefix(std::string what) {
-  const auto close = what.find("] ");
-  if (what.rfind("[json.exception.", 0) == 0 && close != std::string::npos) what = what.substr(close + 2);
-  const std::string prefix = "parse error at ";
-  if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
-  return printable(what);
-}
-
-json parse_document(const std::string& text, const std::string& origin) {
-  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }))
-    fail(origin, "empty document (expected a JSON object)");
-  DomBuilder builder;
-  if (json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false))
-    return std::move(builder.root);
-  if (!builder.error.empty()) throw invalid_argument(builder.error);
-  if (builder.parse_failure_id == 406)  // a number that does not fit a double
-    fail(builder.failure_path.empty() ? origin : builder.failure_path,
-         "number out of the range of a double (must be a finite number)");
-  const std::string where = builder.failure_path.empty() ? std::string() : " (in " + builder.failure_path + ")";
-  fail(origin, "invalid JSON" + where + ": " + strip_nlohmann_prefix(builder.parse_failure));
-}
-
-// ---------------------------------------------------------------------------------------------
-// Typed access with pointers.
-
-std::string type_of(const json& j) { return j.is_number() ? "number" : j.type_name(); }
-
-std::string got(const json& j) {
-  if (j.is_string()) {
-    std::string t;
-    for (char c : j.get_ref<const json::string_t&>()) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (!t.empty() && (t[0] == '+' || t[0] == '-')) t = t.substr(1);
-    if (t == "nan" || t == "inf" || t == "infinity")
-      return "got string \"" + printable(j.get<std::string>()) + "\" (JSON has no NaN or infinity; give a finite number)";
-  }
-  return "got " + type_of(j);
-}
-
-double as_number(const json& j, const std::string& pointer) {
-  if (!j.is_number()) fail(pointer, "expected a number, " + got(j));
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) fail(pointer, "must be a finite number");
-  return v;
-}
-
-std::string as_string(const json& j, const std::string& pointer) {
-  if (!j.is_string()) fail(pointer, "expected a string, got " + type_of(j));
-  return j.get<std::string>();
-}
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
-}
-
-/// A JSON object with a fixed set of allowed keys ("description", a string, is allowed in any).
-class Object {
- public:
-  Object(const json& j, std::string pointer, std::vector<std::string> allowed)
-      : j_(j), pointer_(std::move(pointer)), allowed_(std::move(allowed)) {
-    if (!j_.is_object()) fail(pointer_.empty() ? "/" : pointer_, "expected an object, got " + type_of(j_));
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (it.key() == "description") {
-        as_string(it.value(), child(pointer_, it.key()));
-        continue;
-      }
-      if (std::find(allowed_.begin(), allowed_.end(), it.key()) == allowed_.end())
-        fail(child(pointer_, it.key()), "unknown field (expected " + join(allowed_) + ")");
-    }
-  }
-  std::string at(const std::string& key) const { return child(pointer_, key); }
-  const json* find(const std::string& key) const {
-    const auto it = j_.find(key);
-    return it == j_.end() ? nullptr : &*it;
-  }
-  const json& require(const std::string& key) const {
-    const json* v = find(key);
-    if (!v) fail(at(key), "missing field");
-    return *v;
-  }
-  double number(const std::string& key) const { return as_number(require(key), at(key)); }
-  double number_or(const std::string& key, double fallback) const {
-    const json* v = find(key);
-    return v ? as_number(*v, at(key)) : fallback;
-  }
-  std::string string_or(const std::string& key, const std::string& fallback) const {
-    const json* v = find(key);
-    return v ? as_string(*v, at(key)) : fallback;
-  }
-
- private:
-  const json& j_;
-  std::string pointer_;
-  std::vector<std::string> allowed_;
-};
-
-double positive(double v, const std::string& pointer) {
-  if (!(v > 0)) fail(pointer, "must be positive");
-  return v;
-}
-double nonnegative(double v, const std::string& pointer) {
-  if (!(v >= 0)) fail(pointer, "must be non-negative");
-  return v;
-}
+using namespace io_detail;  // the strict reader: fail, child, Object, as_number, ...
 
 /// "steel" or {"name", "base", "youngs_modulus", "density", "allowable_stress"}: with a base,
 /// the numbers override the built-in's; without one, all three are required.
@@ -415,32 +206,12 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 SizingSpec parse_sizing_spec(const std::string& text, const std::string& origin) {
-  return parse_root(parse_document(text, origin), origin);
+  return parse_root(parse_document(text, origin, SizingSpecLimits::max_nesting), origin);
 }
 
 SizingSpec load_sizing_spec(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::string text;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    if (text.size() > SizingSpecLimits::max_file_bytes) fail("<stdin>", "input is larger than 16 MiB");
-    return parse_sizing_spec(text, "<stdin>");
-  }
-  if (path.empty()) fail("spec", "no file name given");
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) fail(path, "no such file");
-  if (fs::is_directory(st)) fail(path, "is a directory, not a spec file");
-  if (!fs::is_regular_file(st)) fail(path, "is not a regular file");
-  const auto size = fs::file_size(path, ec);
-  if (ec) fail(path, "cannot determine the file size: " + ec.message());
-  if (size > SizingSpecLimits::max_file_bytes) fail(path, "is larger than the 16 MiB limit for a spec");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open: ") + std::strerror(errno));
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(path, "read error");
-  if (text.size() > SizingSpecLimits::max_file_bytes) fail(path, "is larger than the 16 MiB limit for a spec");
-  return parse_sizing_spec(text, path);
+  const std::string text = read_document(path, SizingSpecLimits::max_file_bytes, "spec");
+  return parse_sizing_spec(text, path == "-" ? "<stdin>" : path);
 }
 
 SizingProblem sweep_problem(const SizingSpec& spec, const Material& material, double length, double payload_mass) {

@@ -128,7 +128,7 @@ TEST_CASE("bad sizing specs are rejected with a JSON pointer", "[sizing][io]") {
              StartsWith("/sweep/materials/1: expected an object"));
   CHECK_THAT(error_of(with("", "notes", R"({"a": 1})")), StartsWith("/notes/a: expected a string"));
   CHECK_THAT(error_of(R"({"name": "t", "arm": {"length": 1e999, "payload_mass": 1}, "stiffness": {"servo_bandwidth_hz": 1}})"),
-             StartsWith("/arm/length: number out of the range"));
+             StartsWith("/arm/length: number '1e999' is out of the range of a double"));
   CHECK_THAT(error_of(R"({"name": "t", "name": "u"})"), StartsWith("/name: duplicate key"));
   CHECK_THAT(error_of(R"({"name": "t", "stiffness": {"servo_bandwidth_hz": 1}})"), StartsWith("/arm: missing field"));
   CHECK_THAT(error_of("[1, 2]"), StartsWith("t.json: expected a JSON object"));
