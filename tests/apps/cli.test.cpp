@@ -145,6 +145,8 @@ TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no o
   const std::map<std::string, std::string> expected = {
       {"actuator_unactuated_joint.json", "/actuators/0/element: joint 1 is not actuated"},
       {"bad_boundary.json", "/boundary/left: unknown boundary condition \"welded\""},
+      {"beam_frequency_scale.json", "/chain/0: length, EI and mu are out of scale: the frequency scale sqrt(EI/(mu L^4)) = 1e+120 rad/s is outside 1e-100..1e100"},
+      {"beam_out_of_scale.json", "/chain/0: length, EI and mu are out of scale: mu/EI = inf"},
       {"binary.bin", "@: invalid JSON: line 1, column 1: "},
       {"deep_nesting.json", "/chain/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0: nested deeper than 64 levels"},
       {"description_not_string.json", "/description: expected a string, got number"},

@@ -313,3 +313,22 @@ TEST_CASE("large |beta| (~800): characteristic stays finite, is right, and its r
     CHECK(err <= 1e-10);
   }
 }
+
+TEST_CASE("beam validation rejects parameters whose combinations leave the range of a double", "[elements][beam]") {
+  using Catch::Matchers::StartsWith;
+  const std::string out_of_scale = "/chain/0: length, EI and mu are out of scale: ";
+  // each positive, but mu/EI overflows: the root search seeded at omega = 0 and never ended
+  CHECK_THROWS_WITH(Beam({1.0, 1e-300, 1e300}).validate("/chain/0"), StartsWith(out_of_scale + "mu/EI = inf"));
+  // subnormal parameters: L^2/EI underflows to 0 (the search seeded at omega = inf)
+  CHECK_THROWS_WITH(Beam({5e-324, 5e-324, 5e-324}).validate("/chain/0"), StartsWith(out_of_scale));
+  // L^4 overflows although the frequency scale alone would be fine
+  CHECK_THROWS_WITH(Beam({1e90, 1e200, 1e20}).validate("/chain/0"), StartsWith(out_of_scale));
+  // representable, but beyond the 1e+-100 rad/s of max_frequency_decades
+  CHECK_THROWS_WITH(Beam({1e-60, 1.0, 1.0}).validate("/chain/0"),
+                    StartsWith(out_of_scale + "the frequency scale sqrt(EI/(mu L^4)) = 1e+120 rad/s"));
+  CHECK_THROWS_WITH(Beam({1e60, 1.0, 1.0}).validate("/chain/0"), StartsWith(out_of_scale));
+  // inside the range (sqrt(EI/(mu L^4)) = 1e+-98) and ordinary SI beams pass
+  CHECK_NOTHROW(Beam({1e-49, 1.0, 1.0}).validate("/chain/0"));
+  CHECK_NOTHROW(Beam({1e49, 1.0, 1.0}).validate("/chain/0"));
+  CHECK_NOTHROW(Beam({2.0, 2.1e11 * 8.3e-9, 7850 * 1.0e-3}).validate("/chain/0"));  // a steel tube
+}

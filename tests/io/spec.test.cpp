@@ -186,9 +186,11 @@ TEST_CASE("doubles round-trip exactly through spec_to_json", "[io][spec]") {
   const double values[] = {0.1, 1.0 / 3.0, 2.0 / 3.0, 1e-300, 123456789.123456789, std::nextafter(1.0, 2.0)};
   for (double v : values) {
     INFO(v);
-    const ArmSpec a = parse_spec(edited([&](json& j) { j["chain"][0]["EI"] = v; }));
+    // mu = EI: 1e-300 alone would put the beam's frequency scale out of range (1e-150 rad/s)
+    const ArmSpec a = parse_spec(edited([&](json& j) { j["chain"][0]["EI"] = j["chain"][0]["mu"] = v; }));
     const ArmSpec b = parse_spec(spec_to_json(a));
     CHECK(std::get<Beam>(b.chain.element(0)).EI == v);
+    CHECK(std::get<Beam>(b.chain.element(0)).mu == v);
   }
 }
 

@@ -50,3 +50,18 @@ TEST_CASE("joint torque to joint angle: 1/k statically, and a pole at every eige
   const complex g2 = transfer_function(arm, angle, torque, lambda + 1e-5)(0, 0);
   CHECK(std::abs(g2 / g1) == Approx(10.0).epsilon(1e-3));
 }
+
+TEST_CASE("G(s) where the block system would be too large or s is not finite: invalid_argument, no overflow",
+          "[response]") {
+  using Catch::Matchers::Contains;
+  const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
+  const std::vector<Sensor> tip{{SensorKind::deflection, 0, 1.0, "tip"}};
+  const std::vector<Actuator> force{{ActuatorKind::point_force, 0, 1.0, "tip force"}};
+  // |beta| = sqrt(|s|) = 1e6 would need ~7e5 pieces (a dense matrix of ~1e14 bytes) and an
+  // infinite s an infinite count: both overflowed the int piece count
+  CHECK_THROWS_WITH(transfer_function(beam, tip, force, complex(0, 1e12)), Contains("needs more than 2048 beam pieces"));
+  CHECK_THROWS_WITH(transfer_function(beam, tip, force, complex(0, std::numeric_limits<double>::infinity())),
+                    Contains("s: must be finite"));
+  // |beta| = 3000 (mode ~955) is still within the limit: 2000 pieces
+  CHECK_NOTHROW(detail::BlockSystem<double>(beam, complex(0, 9e6)));
+}

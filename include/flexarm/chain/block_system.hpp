@@ -20,6 +20,7 @@
 
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/detail/banded_lu.hpp"
+#include "flexarm/errors.hpp"
 #include "flexarm/response/ports.hpp"
 #include "flexarm/types.hpp"
 
@@ -39,6 +40,11 @@ class BlockSystem {
   using C = Complex<Scalar>;
   using Matrix = Eigen::Matrix<C, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<C, Eigen::Dynamic, 1>;
+
+  /// Most beam pieces in one system: 4 unknowns each, so the dense complex<double> matrix() (the
+  /// SVD fallback of mode shapes; solves use the band) has (4 * 2048)^2 * 16 bytes = 1 GiB
+  /// (|beta| up to ~3000, about mode 1000 of a single beam).
+  static constexpr int kMaxBeamPieces = 2048;
 
   struct Piece {
     enum Kind { transfer, joint, load } kind;
@@ -61,7 +67,10 @@ class BlockSystem {
       : chain_(&chain), s_(s) {
     using std::abs;
     using std::ceil;
+    FLEXARM_CHECK(std::isfinite(static_cast<double>(s.real())) && std::isfinite(static_cast<double>(s.imag())), "s",
+                  "must be finite, got " << s.real() << (s.imag() < 0 ? " - " : " + ") << abs(s.imag()) << "i");
     Scalar z = 0;
+    int beam_pieces = 0;
     nodes_.push_back({0, 0, 0, true});
     for (std::size_t e = 0; e < chain.size(); ++e) {
       const auto& el = chain.element(e);
@@ -73,7 +82,16 @@ class BlockSystem {
       for (const auto& p : loads)
         if (p.element == e) cuts.push_back(p.position);
       if (const auto* b = std::get_if<BasicBeam<Scalar>>(&el)) {
-        const Scalar n = std::max(Scalar(1), ceil(abs(b->beta(s)) / NumericTraits<Scalar>::segment_beta_limit()));
+        const Scalar beta_abs = abs(b->beta(s)), piece_beta = NumericTraits<Scalar>::segment_beta_limit();
+        // checked before the cast and the allocation: a huge |beta| overflowed the int piece
+        // count and would exhaust memory in the dense matrix
+        FLEXARM_CHECK(beta_abs <= piece_beta * Scalar(kMaxBeamPieces - beam_pieces), "s",
+                      "the block system at s = " << s.real() << (s.imag() < 0 ? " - " : " + ") << abs(s.imag())
+                                                 << "i needs more than " << kMaxBeamPieces << " beam pieces of |beta| <= "
+                                                 << piece_beta << " (|beta| = " << beta_abs << " in element " << e
+                                                 << "); its dense matrix would pass 1 GiB");
+        const Scalar n = std::max(Scalar(1), ceil(beta_abs / piece_beta));
+        beam_pieces += static_cast<int>(n);
         for (int k = 1; k < static_cast<int>(n); ++k) cuts.push_back(length * Scalar(k) / n);
       }
       if (const auto* rb = std::get_if<BasicRigidBody<Scalar>>(&el)) cuts.push_back(rb->center_offset);

@@ -21,10 +21,34 @@ struct BasicBeam {
   Scalar EI;      ///< bending stiffness (force x length^2)
   Scalar mu;      ///< mass per unit length (mass / length)
 
+  /// The beam's frequency scale sqrt(EI / (mu L^4)) (rad/s; the first clamped-free eigenvalue is
+  /// 3.516 times it) must lie within 10^(+-max_frequency_decades). The root search works from
+  /// ~1e-21 (duplicate tolerance) to ~1e9 (2000 eigenvalues) times this scale and forms s^2
+  /// there, so 100 decades keep every such value well inside a double (1e+-308); a physical arm
+  /// in any common unit system is within 1e+-20.
+  static constexpr int max_frequency_decades = 100;
+
   void validate(const std::string& field) const {
+    using std::abs;
+    using std::isnormal;
+    using std::log10;
+    using std::sqrt;
     check_positive(length, field + "/length");
     check_positive(EI, field + "/EI");
     check_positive(mu, field + "/mu");
+    // positive parameters can still combine to inf or 0 (EI = 1e-300, mu = 1e300): the search
+    // would then seed at omega = 0 or inf and never finish. The products are formed as in
+    // wavenumber_scale and piece_transfer_matrix.
+    const Scalar ratio = mu / EI, flexibility = length * length / EI,
+                 time_squared = length * length * length * length * mu / EI;
+    FLEXARM_CHECK(isnormal(ratio) && isnormal(flexibility) && isnormal(time_squared), field,
+                  "length, EI and mu are out of scale: mu/EI = " << ratio << ", L^2/EI = " << flexibility
+                      << ", L^4 mu/EI = " << time_squared << " leave the range of a floating-point number"
+                      << " (rescale the units)");
+    FLEXARM_CHECK(abs(log10(time_squared)) <= Scalar(2 * max_frequency_decades), field,
+                  "length, EI and mu are out of scale: the frequency scale sqrt(EI/(mu L^4)) = "
+                      << Scalar(1) / sqrt(time_squared) << " rad/s is outside 1e-" << max_frequency_decades
+                      << "..1e" << max_frequency_decades << " (rescale the units)");
   }
 
   /// beta with beta^4 = -s^2 L^4 mu / EI (sec. 3.2); beta = L (mu/EI)^(1/4) sqrt(-i s), which is

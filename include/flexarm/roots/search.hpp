@@ -49,6 +49,11 @@ struct RootSearchOptions {
 
 namespace detail {
 
+/// Bounds that keep the search's integer seed and sample counts in range on extreme chains.
+/// 2000 eigenvalues of beams need ~23 000 seeds (6 rounds) and ~8 pi 2000 = 50 000 arc samples.
+constexpr int kMaxImaginarySeeds = 1 << 20;
+constexpr int kMaxArcSamples = 1 << 16;
+
 /// Sum over beams of L (mu/EI)^(1/4): beta_total = G sqrt(omega) on the imaginary axis, and beam
 /// eigenvalues come about once per pi of beta_total, so omega(phi) = (pi phi / G)^2 spaces seeds
 /// by mode count phi.
@@ -95,6 +100,10 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
   // omega at mode count phi; chains without beams get a unit scale and log-spaced seeds
   auto omega_at = [&](Scalar phi) { return g > 0 ? pow(pi * phi / g, Scalar(2)) : pow(Scalar(10), phi - Scalar(3)); };
   const Scalar omega1 = omega_at(Scalar(0.5));
+  // seeds are spaced from omega1 (zero or inf would never end the real-axis sweep); validated
+  // beams keep it inside the range (BasicBeam::max_frequency_decades)
+  FLEXARM_CHECK(std::isfinite(static_cast<double>(omega1)) && omega1 > 0, "chain",
+                "the frequency scale of the chain's beams (" << omega1 << " rad/s) is out of range");
 
   // roots at the origin: exact zero of D(0), multiplicity from a count in a tiny disc
   int zero_multiplicity = 0;
@@ -176,6 +185,9 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
   int seeded_to = 0;  // seeds j/2 for j <= seeded_to have been run
   bool grid_done = false;
   for (int round = 0; round < options.max_rounds; ++round) {
+    // every round runs all seeds up to j_max: past kMaxImaginarySeeds (many rounds on a large
+    // count) the search would not finish in reasonable time, and j_max must stay an int
+    if (!(2 * phi_max <= Scalar(detail::kMaxImaginarySeeds))) break;
     const int j_max = static_cast<int>(std::ceil(static_cast<double>(2 * phi_max)));
     if (seeded_to == 0) {
       for (int k = 8; k >= 1; --k) {  // near the origin: soft joints and nearly rigid modes
@@ -241,7 +253,11 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     const Scalar radius = (abs(all[n - 1]) + abs(all[n])) / 2;
     RootCountOptions<Scalar> count_options;
     // the phase winds once per root inside and about once per pi of beta_total along the arc
-    count_options.initial_samples = 32 + 4 * static_cast<int>(n) + static_cast<int>(4 * g * std::sqrt(static_cast<double>(radius)));
+    // the arc term is capped before the cast: a radius set by a huge non-beam root (a stiff spring
+    // on a tiny mass) would overflow the int; bisection still refines wherever the phase jumps
+    const double arc_samples = 4 * static_cast<double>(g) * std::sqrt(static_cast<double>(radius));
+    count_options.initial_samples =
+        32 + 4 * static_cast<int>(n) + (arc_samples < detail::kMaxArcSamples ? static_cast<int>(arc_samples) : detail::kMaxArcSamples);
     const auto counted = count_roots_in_disc<Scalar>(raw, C(0), radius, true, count_options);
     out.radius = radius;
     out.found_in_disc = static_cast<int>(n);
