@@ -4,16 +4,16 @@
 #      and the CLI tests on examples/specs and the broken-spec corpus tests/data/bad;
 #   2. the benchmark, once, in its quick mode (a smoke run: figures are printed, not judged);
 #   3. the Python package (pip install .) and its pytest suite;
-#   4. with FLEXARM_EXTRA="sanitize": the C++ suite again under AddressSanitizer + UBSan;
-#   5. with FLEXARM_EXTRA="fuzz": a bounded libFuzzer run (FLEXARM_FUZZ_SECONDS, default 60) on the
-#      spec parser + analysis.
-# Stages 4 and 5 are opt-in until they have been run clean end to end (issue 6).
-# FLEXARM_JOBS sets the build parallelism (default 2); FLEXARM_SKIP="python" skips a stage.
+#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC; every test
+#      but the find_package consumer, which builds its own project);
+#   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
+#      the analysis, seeded from examples/specs and tests/data/bad.
+# FLEXARM_JOBS sets the build parallelism (default 2); FLEXARM_SKIP="python sanitize fuzz" skips
+# stages (for a quick local run; CI runs them all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${FLEXARM_JOBS:-2}
 skip=" ${FLEXARM_SKIP:-} "
-extra=" ${FLEXARM_EXTRA:-} "
 start=$(date +%s)
 stage() { echo; echo "== $1 ($(( $(date +%s) - start )) s)"; }
 
@@ -39,7 +39,7 @@ if [[ "$skip" != *" python "* ]]; then
   FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" "$PY" -m pytest tests/python -q
 fi
 
-if [[ "$extra" == *" sanitize "* ]]; then
+if [[ "$skip" != *" sanitize "* ]]; then
   stage "C++: tests under AddressSanitizer + UndefinedBehaviorSanitizer"
   # no -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
   cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXARM_WERROR=OFF \
@@ -49,7 +49,7 @@ if [[ "$extra" == *" sanitize "* ]]; then
     ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -E "consumer:"
 fi
 
-if [[ "$extra" == *" fuzz "* ]]; then
+if [[ "$skip" != *" fuzz "* ]]; then
   stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s)"
   CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF \
