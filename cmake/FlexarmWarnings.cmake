@@ -1,7 +1,10 @@
 # Warnings and sanitizers for flexarm's own targets only; never propagated to consumers.
 function(flexarm_project_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+    # -Wconversion: silent narrowing (double -> int counts, size_t -> int indices) is how the
+    # float-cast overflows of issue 6 crept in. -Wsign-conversion (not in GCC's -Wconversion for
+    # C++) is left out: Eigen's signed Index against std::size_t would bury the real findings.
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion)
     if(FLEXARM_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()
