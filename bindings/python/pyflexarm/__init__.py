@@ -91,6 +91,13 @@ def _check_finite(value: Any, pointer: str) -> None:
             _check_finite(item, f"{pointer}/{i}")
 
 
+def _json_text(spec: Mapping[str, Any]) -> str:
+    """A mapping as JSON text for the C++ parsers: NaN/inf rejected first (JSON cannot carry
+    them), complex and numpy values converted."""
+    _check_finite(spec, "")
+    return json.dumps(spec, default=_to_json)
+
+
 def spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> ArmSpec:  # noqa: F405
     """Parse a spec given as a Python mapping (the JSON document as dicts and lists).
 
@@ -118,8 +125,7 @@ def spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> ArmSpec:  #
     TypeError
         For values that have no JSON form.
     """
-    _check_finite(spec, "")
-    return _core.parse_spec(json.dumps(spec, default=_to_json), origin)
+    return _core.parse_spec(_json_text(spec), origin)
 
 
 def load_sizing_spec(path: str | os.PathLike[str]) -> SizingSpec:  # noqa: F405
@@ -165,8 +171,7 @@ def sizing_spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> Sizi
     TypeError
         For values that have no JSON form.
     """
-    _check_finite(spec, "")
-    return _core.parse_sizing_spec(json.dumps(spec, default=_to_json), origin)
+    return _core.parse_sizing_spec(_json_text(spec), origin)
 
 
 def __getattr__(name: str) -> Any:
