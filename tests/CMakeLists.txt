@@ -20,3 +20,14 @@ add_test(NAME consumer:find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer:find_package PROPERTIES TIMEOUT 600)
+
+# No header includes one from a later step of the method (scripts/check_layering.py); the
+# fixture with an upward edge proves that the check can fail.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME layering:include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+                                               ${PROJECT_SOURCE_DIR}/include)
+  add_test(NAME layering:rejects_upward_edge COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+                                                     ${CMAKE_CURRENT_SOURCE_DIR}/data/layering_upward)
+  set_tests_properties(layering:rejects_upward_edge PROPERTIES PASS_REGULAR_EXPRESSION "chain/chain.hpp \\(chain\\) includes flexarm/design/loop.hpp \\(design\\): an upward edge")
+endif()

@@ -253,6 +253,7 @@ int main(int argc, char** argv) {
   {
     const std::vector<Sensor> sensors{{SensorKind::joint_angle, 1, 0.0, "angle"}, {SensorKind::joint_rate, 1, 0.0, "rate"}};
     const std::vector<Actuator> actuators{{ActuatorKind::joint_torque, 1, 0.0, "torque"}};
+    const Plant plant(fig41, sensors, actuators);
     constexpr int n = 10000;
     std::vector<complex> s(n);
     for (int k = 0; k < n; ++k)
@@ -261,7 +262,7 @@ int main(int argc, char** argv) {
     g_settings.samples = std::max(3, settings.samples / 3);
     const double g_ms = 1e3 * median_seconds(g_settings, [&] {
       for (const complex& sk : s) {
-        const auto g = transfer_function(fig41, sensors, actuators, sk);
+        const auto g = transfer_function(plant, sk);
         do_not_optimize(g);
       }
     });
@@ -278,7 +279,7 @@ int main(int argc, char** argv) {
       design_settings.samples = std::max(3, settings.samples / 3);
       DesignResult<double> result;
       const double design_ms = 1e3 * median_seconds(design_settings, [&] {
-        result = design(spec.chain, spec.sensors, spec.actuators, *spec.design);
+        result = design(spec.plant, *spec.design);
         do_not_optimize(result);
       });
       add("design_case2", design_ms, "ms");

@@ -49,7 +49,7 @@ int run_design(const std::vector<std::string>& args) {
   d.tolerance = a.number("tolerance", d.tolerance);
   FLEXARM_CHECK(d.tolerance > 0, "--tolerance", "must be positive");
 
-  const auto result = design<double>(spec.chain, spec.sensors, spec.actuators, d, [&](const DesignIteration<double>& it) {
+  const auto result = design<double>(spec.plant, d, [&](const DesignIteration<double>& it) {
     std::ostringstream line;
     line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back())
          << ", kp " << it.position_gain << ", kv " << it.velocity_gain << ", error " << it.error;

@@ -15,6 +15,10 @@ void bind_core(py::module_& m) {
       "Bad input to flexarm (a subclass of ValueError).\n\n"
       "The message names the offending field first: a JSON pointer such as ``/chain/2/EI`` for\n"
       "specs, or the argument's name (``poles``, ``s``, ``sensors/0/element``) otherwise.";
+  // G(s) at one of its poles: a fact about s, not bad input, but still a ValueError for callers
+  py::register_exception<pole_error>(m, "PoleError", PyExc_ValueError);
+  m.attr("PoleError").attr("__doc__") =
+      "G(s) asked for at an eigenvalue of the chain, where it has a pole (a subclass of ValueError).";
 
   py::enum_<Status>(m, "Status",
                     "Outcome of an iterative algorithm (errors.hpp). Non-convergence is reported as a\n"

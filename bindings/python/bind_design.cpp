@@ -133,20 +133,7 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
                repr_double(r.position_gain) + ", velocity_gain=" + repr_double(r.velocity_gain) + ")";
       });
 
-  m.def(
-      "design",
-      [](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
-         const DesignSpec& spec, std::optional<py::function> on_iteration) {
-        std::function<void(const Iteration&)> callback;
-        if (on_iteration)
-          callback = [&on_iteration](const Iteration& it) {
-            py::gil_scoped_acquire acquire;  // the loop runs with the GIL released
-            (*on_iteration)(it);
-          };
-        py::gil_scoped_release release;
-        return design(chain, sensors, actuators, spec, callback);
-      },
-      arg("chain"), arg("sensors"), arg("actuators"), arg("spec"), arg("on_iteration") = py::none(), R"doc(
+  static const char* const design_doc = R"doc(
 The model-update design loop of sec. 4.1 for one actuated joint with angle and/or rate feedback.
 
 Each iteration: (1) the exact model with the current joint gains; (2) the modal model of the
@@ -159,12 +146,10 @@ released.
 
 Parameters
 ----------
-chain : Chain
-    The arm with its initial joint gains.
-sensors : list of Sensor
-    The joint's angle and/or rate, as many as ``spec.model_order``.
-actuators : list of Actuator
-    Exactly one joint_torque actuator.
+plant : Plant
+    The arm with its initial joint gains, the joint's angle and/or rate as sensors (as many
+    as ``spec.model_order``) and exactly one joint_torque actuator (or pass
+    ``chain, sensors, actuators``).
 spec : DesignSpec
     Targets and options.
 on_iteration : callable, optional
@@ -181,7 +166,30 @@ Raises
 ValueError
     For a spec the loop cannot run, e.g. ``design/targets: every target must lie in the open
     left half plane``.
-)doc");
+)doc";
+  const auto run = [](const Plant& plant, const DesignSpec& spec, const std::optional<py::function>& on_iteration) {
+    std::function<void(const Iteration&)> callback;
+    if (on_iteration)
+      callback = [&on_iteration](const Iteration& it) {
+        py::gil_scoped_acquire acquire;  // the loop runs with the GIL released
+        (*on_iteration)(it);
+      };
+    py::gil_scoped_release release;
+    return design(plant, spec, callback);
+  };
+  m.def(
+      "design",
+      [run](const Plant& plant, const DesignSpec& spec, std::optional<py::function> on_iteration) {
+        return run(plant, spec, on_iteration);
+      },
+      arg("plant"), arg("spec"), arg("on_iteration") = py::none(), design_doc);
+  m.def(
+      "design",
+      [run](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
+            const DesignSpec& spec, std::optional<py::function> on_iteration) {
+        return run(Plant(chain, sensors, actuators), spec, on_iteration);
+      },
+      arg("chain"), arg("sensors"), arg("actuators"), arg("spec"), arg("on_iteration") = py::none(), design_doc);
 }
 
 }  // namespace flexarm::python

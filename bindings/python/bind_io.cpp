@@ -63,24 +63,24 @@ description : str, optional
 )doc")
       .def(py::init([](std::string name, Chain chain, std::vector<Sensor> sensors, std::vector<Actuator> actuators,
                        AnalysisOptions analysis, std::optional<DesignSpec> design, std::string description) {
-             for (std::size_t i = 0; i < sensors.size(); ++i) validate(sensors[i], chain, "/sensors/" + std::to_string(i));
-             for (std::size_t i = 0; i < actuators.size(); ++i)
-               validate(actuators[i], chain, "/actuators/" + std::to_string(i));
-             return ArmSpec{std::move(name), std::move(description), std::move(chain), std::move(sensors),
-                            std::move(actuators), analysis, std::move(design)};
+             return ArmSpec{std::move(name), std::move(description),
+                            Plant(std::move(chain), std::move(sensors), std::move(actuators), "/"), analysis,
+                            std::move(design)};
            }),
            arg("name"), arg("chain"), arg("sensors") = std::vector<Sensor>{}, arg("actuators") = std::vector<Actuator>{},
            arg("analysis") = AnalysisOptions{}, arg("design") = py::none(), arg("description") = "")
       .def_readonly("name", &ArmSpec::name, "the spec's name (the file's stem when absent)")
       .def_readonly("description", &ArmSpec::description, "free text")
-      .def_readonly("chain", &ArmSpec::chain, "the Chain")
-      .def_readonly("sensors", &ArmSpec::sensors, "list of Sensor")
-      .def_readonly("actuators", &ArmSpec::actuators, "list of Actuator")
+      .def_readonly("plant", &ArmSpec::plant, "the Plant: chain, sensors and actuators")
+      .def_property_readonly("chain", [](const ArmSpec& s) { return s.plant.chain(); }, "the Chain (plant.chain)")
+      .def_property_readonly("sensors", [](const ArmSpec& s) { return s.plant.sensors(); }, "list of Sensor (plant.sensors)")
+      .def_property_readonly("actuators", [](const ArmSpec& s) { return s.plant.actuators(); },
+                             "list of Actuator (plant.actuators)")
       .def_readonly("analysis", &ArmSpec::analysis, "AnalysisOptions")
       .def_readonly("design", &ArmSpec::design, "DesignSpec, or None without a design section")
       .def("__repr__", [](const ArmSpec& s) {
-        return "ArmSpec(name=" + py::repr(py::str(s.name)).cast<std::string>() + ", " + std::to_string(s.chain.size()) +
-               " elements, " + std::to_string(s.sensors.size()) + " sensors, " + std::to_string(s.actuators.size()) +
+        return "ArmSpec(name=" + py::repr(py::str(s.name)).cast<std::string>() + ", " + std::to_string(s.plant.chain().size()) +
+               " elements, " + std::to_string(s.plant.sensors().size()) + " sensors, " + std::to_string(s.plant.actuators().size()) +
                " actuators" + (s.design ? ", design" : "") + ")";
       });
 

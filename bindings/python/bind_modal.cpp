@@ -161,15 +161,8 @@ ImportError
                ", p=" + std::to_string(mm.C.rows()) + ", fit_residual=" + repr_double(mm.fit_residual) + ")";
       });
 
-  m.def(
-      "build_modal_model",
-      [](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
-         const Eigen::VectorXcd& eigenvalues, const FitOptions& fit) {
-        py::gil_scoped_release release;
-        return build_modal_model(chain, sensors, actuators, eigenvalues, fit);
-      },
-      arg("chain"), arg("sensors"), arg("actuators"), arg("eigenvalues"), arg("fit") = FitOptions{}, R"doc(
-The modal model for given (exact) eigenvalues of a chain (sec. 3.3).
+  static const char* const build_doc = R"doc(
+The modal model for given (exact) eigenvalues of a plant (sec. 3.3).
 
 C from the normalised mode shapes at the sensors; B from the least-squares solution of eq. (9)
 by SVD, with G(s) computed exactly at sample points around each eigenvalue. Runs with the GIL
@@ -177,12 +170,8 @@ released.
 
 Parameters
 ----------
-chain : Chain
-    The arm.
-sensors : list of Sensor
-    p outputs.
-actuators : list of Actuator
-    m inputs.
+plant : Plant
+    The arm with its p sensors and m actuators (or pass ``chain, sensors, actuators``).
 eigenvalues : array_like of complex
     The n modelled eigenvalues (1/time), conjugate pairs adjacent for `to_real_form`.
 fit : FitOptions, optional
@@ -196,7 +185,23 @@ Raises
 ------
 ValueError
     For an empty eigenvalue list, bad FitOptions, or sensors/actuators that do not fit.
-)doc");
+)doc";
+  m.def(
+      "build_modal_model",
+      [](const Plant& plant, const Eigen::VectorXcd& eigenvalues, const FitOptions& fit) {
+        py::gil_scoped_release release;
+        return build_modal_model(plant, eigenvalues, fit);
+      },
+      arg("plant"), arg("eigenvalues"), arg("fit") = FitOptions{}, build_doc);
+  m.def(
+      "build_modal_model",
+      [](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
+         const Eigen::VectorXcd& eigenvalues, const FitOptions& fit) {
+        const Plant plant(chain, sensors, actuators);
+        py::gil_scoped_release release;
+        return build_modal_model(plant, eigenvalues, fit);
+      },
+      arg("chain"), arg("sensors"), arg("actuators"), arg("eigenvalues"), arg("fit") = FitOptions{}, build_doc);
 }
 
 }  // namespace flexarm::python

@@ -119,29 +119,37 @@ ValueError
     If points_per_beam < 2.
 )doc");
 
-  m.def(
-      "mode_outputs",
-      [](const Chain& chain, complex lambda, const std::vector<Sensor>& sensors) {
-        py::gil_scoped_release release;
-        return Eigen::VectorXcd(mode_outputs(chain, lambda, sensors));
-      },
-      arg("chain"), arg("lambda_"), arg("sensors"), R"doc(
+  static const char* const mode_outputs_doc = R"doc(
 The sensors' values in the normalised mode at an eigenvalue: ``c_ij = w_j(z_i)`` of eq. (4).
 
 Parameters
 ----------
-chain : Chain
-    The arm.
+plant : Plant
+    The arm with its sensors (or pass ``chain, lambda_, sensors``).
 lambda_ : complex
     The eigenvalue (1/time).
-sensors : list of Sensor
-    The outputs; a rate sensor gives lambda times its angle.
 
 Returns
 -------
 numpy.ndarray
-    1-D complex, one entry per sensor (the sensor's unit per unit of the normalisation).
-)doc");
+    1-D complex, one entry per sensor (the sensor's unit per unit of the normalisation); a
+    rate sensor gives lambda times its angle.
+)doc";
+  m.def(
+      "mode_outputs",
+      [](const Plant& plant, complex lambda) {
+        py::gil_scoped_release release;
+        return Eigen::VectorXcd(mode_outputs(plant, lambda));
+      },
+      arg("plant"), arg("lambda_"), mode_outputs_doc);
+  m.def(
+      "mode_outputs",
+      [](const Chain& chain, complex lambda, const std::vector<Sensor>& sensors) {
+        const Plant plant(chain, sensors);
+        py::gil_scoped_release release;
+        return Eigen::VectorXcd(mode_outputs(plant, lambda));
+      },
+      arg("chain"), arg("lambda_"), arg("sensors"), mode_outputs_doc);
 }
 
 }  // namespace flexarm::python

@@ -3,7 +3,8 @@
 /// \brief Bindings of response/ports.hpp and response/transfer_function.hpp: sensors,
 /// actuators and the exact G(s), vectorised over an array of s with the GIL released.
 #include "bindings.hpp"
-#include "flexarm/response/ports.hpp"
+#include "flexarm/plant/plant.hpp"
+#include "flexarm/plant/ports.hpp"
 #include "flexarm/response/transfer_function.hpp"
 
 namespace flexarm::python {
@@ -166,14 +167,52 @@ ValueError
       .def("__repr__",
            [](const Actuator& a) { return port_repr("Actuator", to_string(a.kind), a.element, a.position, a.name); });
 
-  m.def(
-      "transfer_function",
-      [](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
-         const py::object& s) {
-        const int p = static_cast<int>(sensors.size()), n_in = static_cast<int>(actuators.size());
-        return evaluate_over(s, p, n_in, [&](const complex& z) { return transfer_function(chain, sensors, actuators, z); });
-      },
-      arg("chain"), arg("sensors"), arg("actuators"), arg("s"), R"doc(
+  py::class_<Plant>(m, "Plant", R"doc(
+The plant: a chain with its sensors and actuators, validated once when it is made.
+
+Every algorithm above the chain (`transfer_function`, `mode_outputs`, `build_modal_model`,
+`design`) takes a plant; they also accept ``(chain, sensors, actuators)``, which builds one.
+
+Parameters
+----------
+chain : Chain
+    The arm.
+sensors : list of Sensor, optional
+    The outputs y, in order.
+actuators : list of Actuator, optional
+    The inputs u, in order.
+
+Raises
+------
+ValueError
+    Naming the first sensor or actuator that does not fit the chain, e.g.
+    ``sensors/0/position: must not exceed the element's length 1``.
+)doc")
+      .def(py::init<Chain, std::vector<Sensor>, std::vector<Actuator>>(), arg("chain"),
+           arg("sensors") = std::vector<Sensor>{}, arg("actuators") = std::vector<Actuator>{})
+      .def_property_readonly("chain", &Plant::chain, "the Chain")
+      .def_property_readonly("sensors", &Plant::sensors, "list of Sensor")
+      .def_property_readonly("actuators", &Plant::actuators, "list of Actuator")
+      .def("with_joint_gains", &Plant::with_joint_gains, arg("index"), arg("position_gain"), arg("velocity_gain"), R"doc(
+The same plant with the feedback gains of joint `index` replaced.
+
+Parameters
+----------
+index : int
+    Element index of a rotary joint.
+position_gain, velocity_gain : float
+    The joint's kp (torque/rad) and kv (torque time/rad).
+
+Returns
+-------
+Plant
+)doc")
+      .def("__repr__", [](const Plant& p) {
+        return "Plant(" + std::to_string(p.chain().size()) + " elements, " + std::to_string(p.outputs()) + " sensors, " +
+               std::to_string(p.inputs()) + " actuators)";
+      });
+
+  static const char* const transfer_function_doc = R"doc(
 The exact transfer function G(s) from actuators to sensors (sec. 3.3.4).
 
 Solved from the boundary-value problem of the whole chain at each s (not a modal sum).
@@ -181,12 +220,8 @@ Vectorised: one call evaluates every element of an array of s, with the GIL rele
 
 Parameters
 ----------
-chain : Chain
-    The arm.
-sensors : list of Sensor
-    p outputs (rad, rad/time, length or rad by kind).
-actuators : list of Actuator
-    m inputs (torque or force by kind).
+plant : Plant
+    The arm with its p sensors and m actuators (or pass ``chain, sensors, actuators``).
 s : complex or array_like of complex
     Laplace variable(s) (1/time); ``1j * omega`` for the frequency response at omega (rad/time).
 
@@ -201,8 +236,22 @@ Raises
 ------
 ValueError
     If a sensor or actuator does not fit the chain, or if some s is an eigenvalue (a pole
-    of G) to rounding: the message names that s.
-)doc");
+    of G) to rounding (``PoleError``): the message names that s.
+)doc";
+  m.def(
+      "transfer_function",
+      [](const Plant& plant, const py::object& s) {
+        return evaluate_over(s, plant.outputs(), plant.inputs(), [&](const complex& z) { return transfer_function(plant, z); });
+      },
+      arg("plant"), arg("s"), transfer_function_doc);
+  m.def(
+      "transfer_function",
+      [](const Chain& chain, const std::vector<Sensor>& sensors, const std::vector<Actuator>& actuators,
+         const py::object& s) {
+        const Plant plant(chain, sensors, actuators);
+        return evaluate_over(s, plant.outputs(), plant.inputs(), [&](const complex& z) { return transfer_function(plant, z); });
+      },
+      arg("chain"), arg("sensors"), arg("actuators"), arg("s"), transfer_function_doc);
 }
 
 }  // namespace flexarm::python

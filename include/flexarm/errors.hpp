@@ -17,6 +17,15 @@ class invalid_argument : public std::invalid_argument {
   explicit invalid_argument(const std::string& what) : std::invalid_argument(what) {}
 };
 
+/// Thrown where a function is asked for its value at one of its poles: the exact transfer
+/// function G(s) at an eigenvalue of the chain (to working precision). A numerical fact about
+/// the point, not malformed input, so it is not an invalid_argument; algorithms that sample G
+/// use the non-throwing form and move the point instead.
+class pole_error : public std::domain_error {
+ public:
+  explicit pole_error(const std::string& what) : std::domain_error(what) {}
+};
+
 /// Outcome of an iterative algorithm. Non-convergence is reported, never thrown.
 enum class Status {
   converged,        ///< the stopping rule was met

@@ -10,36 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flexarm/roots/root_order.hpp"
+#include "json_values.hpp"
+
 namespace flexarm {
 namespace {
 
-/// Conjugate pairs from find_eigenvalues are exact conjugates (the search stores one member and
-/// conjugates it), so exact comparison identifies them.
-bool conjugates(const complex& a, const complex& b) { return a.imag() != 0 && a == std::conj(b); }
-
-/// Puts the Im s > 0 member of each adjacent conjugate pair first.
-void upper_member_first(std::vector<Root<double>>& roots) {
-  for (std::size_t i = 0; i + 1 < roots.size(); ++i) {
-    if (conjugates(roots[i].value, roots[i + 1].value)) {
-      if (roots[i].value.imag() < 0) std::swap(roots[i], roots[i + 1]);
-      ++i;
-    }
-  }
-}
-
-template <class J>
-J number(double x) {
-  // nlohmann writes non-finite doubles as null anyway; explicit so the schema says so
-  return std::isfinite(x) ? J(x) : J(nullptr);
-}
-
-template <class J>
-J complex_json(const complex& z) {
-  J j = J::array();
-  j.push_back(number<J>(z.real()));
-  j.push_back(number<J>(z.imag()));
-  return j;
-}
+using io_detail::complex_json;
+using io_detail::number;
 
 template <class J>
 J eigenvalue_json(const complex& s, double residual) {
@@ -146,12 +124,12 @@ AnalysisResult analyze(const ArmSpec& spec, const AnalysisOptions& options) {
   RootSearchOptions<double> search;
   // every mode could be a conjugate pair: 2 eigenvalues per requested mode shape
   search.count = std::max(options.eigenvalues, 2 * options.mode_shapes);
-  out.roots = find_eigenvalues(spec.chain, search);
-  upper_member_first(out.roots.roots);
+  out.roots = find_eigenvalues(spec.plant.chain(), search);
+  upper_member_first<double>(out.roots.roots, [](const Root<double>& r) { return r.value; });
   for (std::size_t i = 0; i < out.roots.roots.size() && static_cast<int>(out.modes.size()) < options.mode_shapes; ++i) {
     const complex s = out.roots.roots[i].value;
     if (s.imag() < 0) continue;  // the conjugate of the previous mode
-    out.modes.push_back(mode_shape(spec.chain, s, options.points_per_element));
+    out.modes.push_back(mode_shape(spec.plant.chain(), s, options.points_per_element));
     out.mode_eigenvalue.push_back(i);
   }
   return out;

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_reader.hpp"
+#include "json_values.hpp"
 
 namespace flexarm {
 namespace {
@@ -258,17 +259,15 @@ ArmSpec parse_root(const json& root, const std::string& origin) {
     if (actuators.empty()) fail("/actuators", "a spec with a design section needs at least one actuator");
     if (sensors.empty()) fail("/sensors", "a spec with a design section needs at least one sensor");
   }
-  return ArmSpec{name, description, std::move(chain), std::move(sensors), std::move(actuators), analysis,
+  // the ports were checked in document order above; the plant holds them with the chain
+  return ArmSpec{name, description, Plant(std::move(chain), std::move(sensors), std::move(actuators), "/"), analysis,
                  std::move(design)};
 }
 
 // ---------------------------------------------------------------------------------------------
 // Writing (templated on the JSON type: ordered_json keeps the schema's key order in files).
 
-template <class J>
-J complex_json(const complex& z) {
-  return J::array({z.real(), z.imag()});
-}
+using io_detail::complex_json;
 
 template <class J>
 J element_json(const Element& e) {
@@ -327,14 +326,14 @@ void write_spec(J& j, const ArmSpec& spec) {
   j["name"] = spec.name;
   if (!spec.description.empty()) j["description"] = spec.description;
   J chain = J::array();
-  for (const auto& e : spec.chain.elements()) chain.push_back(element_json<J>(e));
+  for (const auto& e : spec.plant.chain().elements()) chain.push_back(element_json<J>(e));
   j["chain"] = std::move(chain);
   J boundary = J::object();
-  boundary["left"] = to_string(spec.chain.left());
-  boundary["right"] = to_string(spec.chain.right());
+  boundary["left"] = to_string(spec.plant.chain().left());
+  boundary["right"] = to_string(spec.plant.chain().right());
   j["boundary"] = std::move(boundary);
   J sensors = J::array();
-  for (const auto& s : spec.sensors) {
+  for (const auto& s : spec.plant.sensors()) {
     J js = J::object();
     js["type"] = to_string(s.kind);
     js["element"] = s.element;
@@ -344,7 +343,7 @@ void write_spec(J& j, const ArmSpec& spec) {
   }
   j["sensors"] = std::move(sensors);
   J actuators = J::array();
-  for (const auto& a : spec.actuators) {
+  for (const auto& a : spec.plant.actuators()) {
     J ja = J::object();
     ja["type"] = to_string(a.kind);
     ja["element"] = a.element;

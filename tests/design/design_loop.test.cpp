@@ -16,7 +16,7 @@ TEST_CASE("Table 4-2: the three cases converge like the paper's", "[design][pape
   for (const auto& c : paper_cases()) {
     DesignSpec spec;
     spec.targets = {c.target};
-    const auto result = design(paper_arm(), paper_sensors(), paper_actuators(), spec);
+    const auto result = design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec);
     std::printf("Table 4-2, case %s: iteration, paper, flexarm, |difference|\n", c.name);
     INFO("case " << c.name << ": " << result.message);
     REQUIRE(result.status == Status::converged);
@@ -40,7 +40,7 @@ TEST_CASE("Table 4-2: the three cases converge like the paper's", "[design][pape
 TEST_CASE("flexible case: after iteration 1 the true damping ratio is 0.52", "[design][paper]") {
   DesignSpec spec;
   spec.targets = {{-1.36, 1.36}};
-  const auto result = design(paper_arm(), paper_sensors(), paper_actuators(), spec);
+  const auto result = design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec);
   REQUIRE(result.iterations.size() > 1);
   const complex p = result.iterations[1].true_poles.back();
   const double zeta = -p.real() / std::abs(p);
@@ -58,7 +58,7 @@ TEST_CASE("closed-loop real roots of the paper's cases", "[design][paper]") {
   for (const auto& e : {Expect{{-1.36, 1.36}, -4.67}, Expect{{-0.35, 0.35}, -147.6}}) {
     DesignSpec spec;
     spec.targets = {e.target};
-    const auto result = design(paper_arm(), paper_sensors(), paper_actuators(), spec);
+    const auto result = design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec);
     REQUIRE(result.closed_loop.has_value());
     RootSearchOptions<double> options;
     options.count = 24;
@@ -75,13 +75,13 @@ TEST_CASE("closed-loop real roots of the paper's cases", "[design][paper]") {
 TEST_CASE("design loop reports bad requests instead of crashing", "[design][errors]") {
   DesignSpec spec;
   spec.targets = {{0.35, 0.35}};
-  CHECK_THROWS_AS(design(paper_arm(), paper_sensors(), paper_actuators(), spec), invalid_argument);
+  CHECK_THROWS_AS(design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec), invalid_argument);
   spec.targets = {{-0.35, 0.35}};
   spec.model_order = 4;
-  CHECK_THROWS_AS(design(paper_arm(), paper_sensors(), paper_actuators(), spec), invalid_argument);
+  CHECK_THROWS_AS(design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec), invalid_argument);
   spec.model_order = 2;
   std::vector<Sensor> deflection{{SensorKind::deflection, 2, 0.5, "tip"}, {SensorKind::joint_rate, 1, 0.0, "rate"}};
-  CHECK_THROWS_WITH(design(paper_arm(), deflection, paper_actuators(), spec), Catch::Contains("sensors/0"));
+  CHECK_THROWS_WITH(design(Plant(paper_arm(), deflection, paper_actuators()), spec), Catch::Contains("sensors/0"));
 }
 
 TEST_CASE("an unreachable specification is reported as a status", "[design][errors]") {
@@ -91,7 +91,7 @@ TEST_CASE("an unreachable specification is reported as a status", "[design][erro
   DesignSpec spec;
   spec.targets = {{-2.12, 2.12}};
   spec.max_iterations = 12;
-  const auto result = design(paper_arm(), paper_sensors(), paper_actuators(), spec);
+  const auto result = design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec);
   INFO(result.message);
   const bool honest = result.status != Status::converged || !result.dominant_placed || !result.warnings.empty();
   CHECK(honest);

@@ -15,11 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const flexarm::ArmSpec spec = flexarm::parse_spec(text, "fuzz");
     // keep each input's work bounded: small chains, few roots
-    if (spec.chain.size() > 6) return 0;
+    if (spec.plant.chain().size() > 6) return 0;
     flexarm::RootSearchOptions<double> options;
     options.count = 4;
     options.max_rounds = 2;
-    const auto roots = flexarm::find_eigenvalues(spec.chain, options);
+    const auto roots = flexarm::find_eigenvalues(spec.plant.chain(), options);
     for (const auto& r : roots.roots)
       if (!(r.residual >= 0.0) && !roots.certified) return 0;  // NaN residuals are allowed only uncertified
   } catch (const flexarm::invalid_argument&) {

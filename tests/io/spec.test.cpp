@@ -56,31 +56,31 @@ TEST_CASE("the Fig. 4-1 example spec parses into the paper's chain", "[io][spec]
   const ArmSpec spec = load_spec(kSpecs + "book_majette_fig4_1.json");
   CHECK(spec.name == "book_majette_fig4_1");
   CHECK_FALSE(spec.description.empty());
-  REQUIRE(spec.chain.size() == 3);
-  CHECK(spec.chain.left() == Boundary::clamped);
-  CHECK(spec.chain.right() == Boundary::free);
+  REQUIRE(spec.plant.chain().size() == 3);
+  CHECK(spec.plant.chain().left() == Boundary::clamped);
+  CHECK(spec.plant.chain().right() == Boundary::free);
   for (std::size_t i : {std::size_t(0), std::size_t(2)}) {
-    const auto* b = std::get_if<Beam>(&spec.chain.element(i));
+    const auto* b = std::get_if<Beam>(&spec.plant.chain().element(i));
     REQUIRE(b != nullptr);
     CHECK(b->length == 0.5);
     CHECK(b->EI == 1.0);
     CHECK(b->mu == 1.0);
   }
-  const auto* j = std::get_if<RotaryJoint>(&spec.chain.element(1));
+  const auto* j = std::get_if<RotaryJoint>(&spec.plant.chain().element(1));
   REQUIRE(j != nullptr);
   CHECK(j->stiffness == 1e-6);
   CHECK(j->damping == 0.0);
   CHECK(j->position_gain == 0.0);
   CHECK(j->velocity_gain == 0.0);
   CHECK(j->actuated);
-  REQUIRE(spec.sensors.size() == 2);
-  CHECK(spec.sensors[0].kind == SensorKind::joint_angle);
-  CHECK(spec.sensors[1].kind == SensorKind::joint_rate);
-  CHECK(spec.sensors[0].element == 1);
-  CHECK(spec.sensors[1].element == 1);
-  REQUIRE(spec.actuators.size() == 1);
-  CHECK(spec.actuators[0].kind == ActuatorKind::joint_torque);
-  CHECK(spec.actuators[0].element == 1);
+  REQUIRE(spec.plant.sensors().size() == 2);
+  CHECK(spec.plant.sensors()[0].kind == SensorKind::joint_angle);
+  CHECK(spec.plant.sensors()[1].kind == SensorKind::joint_rate);
+  CHECK(spec.plant.sensors()[0].element == 1);
+  CHECK(spec.plant.sensors()[1].element == 1);
+  REQUIRE(spec.plant.actuators().size() == 1);
+  CHECK(spec.plant.actuators()[0].kind == ActuatorKind::joint_torque);
+  CHECK(spec.plant.actuators()[0].element == 1);
   CHECK(spec.analysis.eigenvalues == 10);
   CHECK(spec.analysis.mode_shapes == 4);
   CHECK(spec.analysis.points_per_element == 21);
@@ -107,7 +107,7 @@ TEST_CASE("the Table 4-1 specs carry their design targets", "[io][spec]") {
     CHECK(spec.design->light_damping == defaults.light_damping);
     CHECK(spec.design->fit.points_per_eigenvalue == defaults.fit.points_per_eigenvalue);
     CHECK(spec.design->fit.offset == defaults.fit.offset);
-    CHECK(spec.chain.size() == 3);
+    CHECK(spec.plant.chain().size() == 3);
   }
 }
 
@@ -138,35 +138,35 @@ TEST_CASE("every element type and option round-trips through spec_to_json", "[io
 
   CHECK(b.name == "all_elements");
   CHECK(b.description == "every kind of element");
-  REQUIRE(b.chain.size() == 7);
-  CHECK(b.chain.left() == Boundary::pinned);
-  CHECK(b.chain.right() == Boundary::sliding);
-  const auto& j = std::get<RotaryJoint>(b.chain.element(1));
+  REQUIRE(b.plant.chain().size() == 7);
+  CHECK(b.plant.chain().left() == Boundary::pinned);
+  CHECK(b.plant.chain().right() == Boundary::sliding);
+  const auto& j = std::get<RotaryJoint>(b.plant.chain().element(1));
   CHECK(j.stiffness == 3.0);
   CHECK(j.damping == 0.1);
   CHECK(j.position_gain == 1.5);
   CHECK(j.velocity_gain == -0.25);
-  const auto& m = std::get<PointMass>(b.chain.element(2));
+  const auto& m = std::get<PointMass>(b.plant.chain().element(2));
   CHECK(m.mass == 0.2);
   CHECK(m.inertia == 0.01);
-  const auto& s = std::get<TranslationalSpring>(b.chain.element(3));
+  const auto& s = std::get<TranslationalSpring>(b.plant.chain().element(3));
   CHECK(s.stiffness == 10.0);
   CHECK(s.damping == 0.5);
-  CHECK(std::get<RigidLink>(b.chain.element(4)).length == 0.1);
-  const auto& r = std::get<RigidBody>(b.chain.element(5));
+  CHECK(std::get<RigidLink>(b.plant.chain().element(4)).length == 0.1);
+  const auto& r = std::get<RigidBody>(b.plant.chain().element(5));
   CHECK(r.mass == 1.0);
   CHECK(r.inertia == 0.05);
   CHECK(r.length == 0.2);
   CHECK(r.center_offset == 0.05);
-  REQUIRE(b.sensors.size() == 3);
-  CHECK(b.sensors[0].kind == SensorKind::deflection);
-  CHECK(b.sensors[0].position == 0.3);
-  CHECK(b.sensors[0].name == "tip");
-  CHECK(b.sensors[1].kind == SensorKind::slope);
-  CHECK(b.sensors[2].kind == SensorKind::joint_rate);
-  REQUIRE(b.actuators.size() == 2);
-  CHECK(b.actuators[0].kind == ActuatorKind::point_force);
-  CHECK(b.actuators[0].position == 0.7);
+  REQUIRE(b.plant.sensors().size() == 3);
+  CHECK(b.plant.sensors()[0].kind == SensorKind::deflection);
+  CHECK(b.plant.sensors()[0].position == 0.3);
+  CHECK(b.plant.sensors()[0].name == "tip");
+  CHECK(b.plant.sensors()[1].kind == SensorKind::slope);
+  CHECK(b.plant.sensors()[2].kind == SensorKind::joint_rate);
+  REQUIRE(b.plant.actuators().size() == 2);
+  CHECK(b.plant.actuators()[0].kind == ActuatorKind::point_force);
+  CHECK(b.plant.actuators()[0].position == 0.7);
   CHECK(b.analysis.eigenvalues == 6);
   CHECK(b.analysis.mode_shapes == 2);
   CHECK(b.analysis.points_per_element == 5);
@@ -189,8 +189,8 @@ TEST_CASE("doubles round-trip exactly through spec_to_json", "[io][spec]") {
     // mu = EI: 1e-300 alone would put the beam's frequency scale out of range (1e-150 rad/s)
     const ArmSpec a = parse_spec(edited([&](json& j) { j["chain"][0]["EI"] = j["chain"][0]["mu"] = v; }));
     const ArmSpec b = parse_spec(spec_to_json(a));
-    CHECK(std::get<Beam>(b.chain.element(0)).EI == v);
-    CHECK(std::get<Beam>(b.chain.element(0)).mu == v);
+    CHECK(std::get<Beam>(b.plant.chain().element(0)).EI == v);
+    CHECK(std::get<Beam>(b.plant.chain().element(0)).mu == v);
   }
 }
 
@@ -204,11 +204,11 @@ TEST_CASE("optional fields take the defaults of the C++ structs", "[io][spec]") 
   CHECK(s.analysis.mode_shapes == analysis.mode_shapes);
   CHECK(s.analysis.points_per_element == analysis.points_per_element);
   const RotaryJoint joint;
-  const auto& parsed = std::get<RotaryJoint>(s.chain.element(1));
+  const auto& parsed = std::get<RotaryJoint>(s.plant.chain().element(1));
   CHECK(parsed.stiffness == joint.stiffness);
   CHECK(parsed.actuated == joint.actuated);
-  CHECK(s.sensors.empty());
-  CHECK(s.actuators.empty());
+  CHECK(s.plant.sensors().empty());
+  CHECK(s.plant.actuators().empty());
   CHECK_FALSE(s.design);
   // an integral float is an integer; "guided" is sliding
   const ArmSpec t = parse_spec(edited([](json& j) {
@@ -216,7 +216,7 @@ TEST_CASE("optional fields take the defaults of the C++ structs", "[io][spec]") 
     j["boundary"]["right"] = "guided";
   }));
   CHECK(t.analysis.eigenvalues == 4);
-  CHECK(t.chain.right() == Boundary::sliding);
+  CHECK(t.plant.chain().right() == Boundary::sliding);
 }
 
 TEST_CASE("bad specs are rejected with the JSON pointer of the offending field", "[io][spec]") {

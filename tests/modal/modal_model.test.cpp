@@ -24,7 +24,7 @@ Eigen::VectorXcd first_roots(const Chain& chain, int n) {
 TEST_CASE("B is the residue of the exact G(s): C_j B_j = lim (s - lambda_j) G(s)", "[modal]") {
   const Chain arm = paper_arm().with_joint_gains(1, 0.1, 0.1);
   const auto lambda = first_roots(arm, 6);
-  const auto model = build_modal_model(arm, paper_sensors(), paper_actuators(), lambda);
+  const auto model = build_modal_model(Plant(arm, paper_sensors(), paper_actuators()), lambda);
   for (int j = 0; j < lambda.size(); ++j) {
     // independent residue: a contour average of (s - lambda) G(s) on a small circle
     Eigen::MatrixXcd residue = Eigen::MatrixXcd::Zero(2, 1);
@@ -32,13 +32,13 @@ TEST_CASE("B is the residue of the exact G(s): C_j B_j = lim (s - lambda_j) G(s)
     const int points = 16;
     for (int k = 0; k < points; ++k) {
       const complex d = radius * std::polar(1.0, 2 * 3.141592653589793 * (k + 0.25) / points);
-      residue += d * transfer_function(arm, paper_sensors(), paper_actuators(), lambda(j) + d) / double(points);
+      residue += d * transfer_function(Plant(arm, paper_sensors(), paper_actuators()), lambda(j) + d) / double(points);
     }
     const Eigen::MatrixXcd ours = model.C.col(j) * model.B.row(j);
     // The fit's points sit at 1e-3 |lambda|, where the truncated modes G_rest ~ |G(0)| bias the
     // fitted residue by about 1e-3 |lambda| |G_rest|; a mode that barely moves the joint (small
     // residue) shows this bias most, so the bound is relative to the largest residue.
-    const double bias = 2e-3 * std::abs(lambda(j)) * transfer_function(arm, paper_sensors(), paper_actuators(), complex(0, 0)).norm();
+    const double bias = 2e-3 * std::abs(lambda(j)) * transfer_function(Plant(arm, paper_sensors(), paper_actuators()), complex(0, 0)).norm();
     INFO("mode " << j << ": residue " << residue.norm() << ", difference " << (ours - residue).norm() << ", bias bound " << bias);
     CHECK((ours - residue).norm() <= bias);
   }
@@ -47,15 +47,15 @@ TEST_CASE("B is the residue of the exact G(s): C_j B_j = lim (s - lambda_j) G(s)
 TEST_CASE("G_n(s) - G(s) stays bounded at the modelled poles: the model carries their exact poles", "[modal]") {
   const Chain arm = paper_arm().with_joint_gains(1, 0.2, 0.05);
   const auto lambda = first_roots(arm, 6);
-  const auto model = build_modal_model(arm, paper_sensors(), paper_actuators(), lambda);
+  const auto model = build_modal_model(Plant(arm, paper_sensors(), paper_actuators()), lambda);
   for (int j = 0; j < lambda.size(); ++j) {
     auto gap = [&](double distance) {
       const complex s = lambda(j) + distance * std::abs(lambda(j)) * complex(0.6, 0.8);
-      return (model.transfer_function(s) - transfer_function(arm, paper_sensors(), paper_actuators(), s)).norm();
+      return (model.transfer_function(s) - transfer_function(Plant(arm, paper_sensors(), paper_actuators()), s)).norm();
     };
     auto size = [&](double distance) {
       const complex s = lambda(j) + distance * std::abs(lambda(j)) * complex(0.6, 0.8);
-      return transfer_function(arm, paper_sensors(), paper_actuators(), s).norm();
+      return transfer_function(Plant(arm, paper_sensors(), paper_actuators()), s).norm();
     };
     // G grows like 1/(s - lambda_j) (tenfold from distance 1e-2 to 1e-3 where the mode moves
     // the joint; mode 3 barely does, sec. 4.3.3); the difference (the truncated modes and the
@@ -67,7 +67,7 @@ TEST_CASE("G_n(s) - G(s) stays bounded at the modelled poles: the model carries 
 TEST_CASE("the real form has the same eigenvalues and transfer function", "[modal]") {
   const Chain arm = paper_arm().with_joint_gains(1, 0.2, 0.05);
   const auto lambda = first_roots(arm, 4);
-  const auto model = build_modal_model(arm, paper_sensors(), paper_actuators(), lambda);
+  const auto model = build_modal_model(Plant(arm, paper_sensors(), paper_actuators()), lambda);
   const auto real = model.to_real_form();
   REQUIRE(real.A.rows() == 4);
   // block [sigma, omega; -omega, sigma]

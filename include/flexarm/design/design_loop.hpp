@@ -13,6 +13,8 @@
 #include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_spec.hpp"
 #include "flexarm/modal/modal_model.hpp"
+#include "flexarm/plant/plant.hpp"
+#include "flexarm/roots/root_order.hpp"
 #include "flexarm/roots/search.hpp"
 
 namespace flexarm {
@@ -61,24 +63,6 @@ struct DesignResult {
 
 namespace detail {
 
-/// Targets with every complex target's conjugate added (unless given), ordered like roots.
-template <class Scalar>
-std::vector<Complex<Scalar>> complete_conjugates(const std::vector<Complex<Scalar>>& targets) {
-  using std::abs;
-  std::vector<Complex<Scalar>> out;
-  for (const auto& t : targets) {
-    auto has = [&](const Complex<Scalar>& z) {
-      return std::any_of(out.begin(), out.end(), [&](const Complex<Scalar>& o) { return abs(o - z) <= Scalar(1e-12) * abs(z); });
-    };
-    if (!has(t)) out.push_back(t);
-    if (t.imag() != Scalar(0) && !has(std::conj(t))) out.push_back(std::conj(t));
-  }
-  std::sort(out.begin(), out.end(), [](const Complex<Scalar>& a, const Complex<Scalar>& b) {
-    return abs(a) != abs(b) ? abs(a) < abs(b) : a.imag() < b.imag();
-  });
-  return out;
-}
-
 /// For each target the nearest root not yet taken (the dominant poles tracked to the prediction).
 template <class Scalar>
 std::vector<Complex<Scalar>> track(const std::vector<Root<Scalar>>& roots, const std::vector<Complex<Scalar>>& targets) {
@@ -110,19 +94,19 @@ std::vector<Complex<Scalar>> track(const std::vector<Root<Scalar>>& roots, const
 /// Afterwards the first `check_modes` closed-loop eigenvalues are examined (sec. 4.3.3).
 /// `on_iteration`, if given, is called with each iteration as it completes (progress output).
 template <class Scalar>
-DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<BasicSensor<Scalar>>& sensors,
-                            const std::vector<BasicActuator<Scalar>>& actuators, const BasicDesignSpec<Scalar>& spec,
+DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
                             const std::function<void(const DesignIteration<Scalar>&)>& on_iteration = {}) {
   using std::abs;
   using C = Complex<Scalar>;
   DesignResult<Scalar> result;
+  const auto& chain = plant.chain();
+  const auto& sensors = plant.sensors();
+  const auto& actuators = plant.actuators();
   FLEXARM_CHECK(actuators.size() == 1 && actuators[0].kind == ActuatorKind::joint_torque, "actuators",
                 "the design loop folds output feedback into one actuated joint: exactly one joint_torque actuator is needed");
   const std::size_t joint = actuators[0].element;
-  validate(actuators[0], chain, "actuators/0");
   result.joint = joint;
   for (std::size_t i = 0; i < sensors.size(); ++i) {
-    validate(sensors[i], chain, "sensors/" + std::to_string(i));
     FLEXARM_CHECK((sensors[i].kind == SensorKind::joint_angle || sensors[i].kind == SensorKind::joint_rate) &&
                       sensors[i].element == joint,
                   "sensors/" + std::to_string(i),
@@ -134,7 +118,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
                 "output feedback u = k' C^-1 y needs as many measurements as model states (" << sensors.size()
                                                                                               << " sensors, model order "
                                                                                               << spec.model_order << ")");
-  result.targets = detail::complete_conjugates(spec.targets);
+  result.targets = complete_conjugates(spec.targets);
   FLEXARM_CHECK(static_cast<int>(result.targets.size()) == spec.model_order, "design/targets",
                 "with conjugates the targets number " << result.targets.size() << ", the model order is " << spec.model_order);
   for (const auto& t : result.targets)
@@ -144,11 +128,11 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
 
   const auto& j0 = chain.joint(joint);
   Scalar kp = j0.position_gain, kv = j0.velocity_gain;
-  BasicChain<Scalar> current = chain;
+  BasicPlant<Scalar> current = plant;
   RootSearchOptions<Scalar> search;
   search.count = std::max(spec.model_order + 2, spec.check_modes);
 
-  auto true_roots = find_eigenvalues(current, search);
+  auto true_roots = find_eigenvalues(current.chain(), search);
   auto error_of = [&](const std::vector<C>& poles) {
     Scalar e = 0;
     for (std::size_t k = 0; k < poles.size(); ++k) e = std::max(e, abs(poles[k] - result.targets[k]));
@@ -174,7 +158,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
     it.index = iteration;
     Eigen::Matrix<C, Eigen::Dynamic, 1> lambda(spec.model_order);
     for (int k = 0; k < spec.model_order; ++k) lambda(k) = dominant[static_cast<std::size_t>(k)];
-    const auto model = build_modal_model(current, sensors, actuators, lambda, spec.fit);
+    const auto model = build_modal_model(current, lambda, spec.fit);
     it.model_poles = dominant;
     it.fit_residual = model.fit_residual;
     const auto placement = place_poles<Scalar>(model.A(), model.B, result.targets);
@@ -189,7 +173,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
     for (int k = 0; k < closed.eigenvalues().size(); ++k) it.placed_poles.push_back(closed.eigenvalues()(k));
     // physical gains: u = -K x = -K C^{-1} y
     Eigen::FullPivLU<ComplexMatrix<Scalar>> clu(model.C);
-    if (!clu.isInvertible() || detail::condition_number<Scalar>(model.C) > Scalar(1e12)) {
+    if (!clu.isInvertible() || model.output_condition() > Scalar(1e12)) {
       result.status = Status::failed;
       result.message = "the output matrix C is singular at iteration " + std::to_string(iteration) +
                        ": the measurements do not observe the modelled modes";
@@ -209,7 +193,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
     current = current.with_joint_gains(joint, kp, kv);
     it.position_gain = kp;
     it.velocity_gain = kv;
-    true_roots = find_eigenvalues(current, search);
+    true_roots = find_eigenvalues(current.chain(), search);
     dominant = detail::track(true_roots.roots, result.targets);
     it.true_poles = dominant;
     if (static_cast<int>(dominant.size()) != spec.model_order) {
@@ -266,7 +250,7 @@ DesignResult<Scalar> design(const BasicChain<Scalar>& chain, const std::vector<B
     if (mc.lightly_damped && !mc.placed && mc.eigenvalue.imag() >= 0)  // one warning per pair
       result.warnings.push_back("closed-loop mode at " + std::to_string(static_cast<double>(mc.natural_frequency)) +
                                 " rad/s is lightly damped (damping ratio " + std::to_string(static_cast<double>(mc.damping_ratio)) + ")");
-  result.closed_loop = current;
+  result.closed_loop = current.chain();
   return result;
 }
 

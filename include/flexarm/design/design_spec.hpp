@@ -1,28 +1,14 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief What the design loop is asked to achieve (sec. 4.1), and the modal fit's options.
+/// \brief What the design loop is asked to achieve (sec. 4.1).
 #pragma once
 
 #include <vector>
 
+#include "flexarm/modal/fit_options.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm {
-
-/// Sample points for the least-squares fit of B (eq. 9): around each modelled eigenvalue
-/// lambda, `points_per_eigenvalue` points on a circle of radius offset * |lambda| (with a floor
-/// for eigenvalues near 0).
-///
-/// The default 1e-3 keeps the points close, where the modelled pole dominates G(s), so B
-/// tends to the pole's exact residue and the residual modes barely bias it. Measured on the
-/// Fig. 4-1 cases: with offset 1e-3 every iterate of Table 4-2 is reproduced within 4.2e-4
-/// (floppy: 7.6e-6); with 0.05 the flexible case needs 5 iterations but its iterates differ by
-/// 4e-3, and with 0.1 or more it takes extra iterations.
-template <class Scalar>
-struct BasicFitOptions {
-  int points_per_eigenvalue = 4;
-  Scalar offset = Scalar(1e-3);
-};
 
 template <class Scalar>
 struct BasicDesignSpec {
@@ -36,7 +22,6 @@ struct BasicDesignSpec {
   BasicFitOptions<Scalar> fit{};
 };
 
-using FitOptions = BasicFitOptions<double>;
 using DesignSpec = BasicDesignSpec<double>;
 
 }  // namespace flexarm

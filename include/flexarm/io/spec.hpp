@@ -14,7 +14,7 @@
 
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/design/design_spec.hpp"
-#include "flexarm/response/ports.hpp"
+#include "flexarm/plant/plant.hpp"
 
 namespace flexarm {
 
@@ -41,14 +41,12 @@ struct SpecLimits {
   static constexpr int max_fit_points = 1000;
 };
 
-/// A parsed, validated spec. Immutable description; the chain was validated on construction
-/// and every sensor, actuator and design target against it.
+/// A parsed, validated spec. Immutable description: the plant (chain, sensors, actuators) was
+/// validated when it was built, the design section against it.
 struct ArmSpec {
   std::string name;         ///< "name", or the file's stem when absent
   std::string description;  ///< free text ("description"), may be empty
-  Chain chain;
-  std::vector<Sensor> sensors;
-  std::vector<Actuator> actuators;
+  Plant plant;
   AnalysisOptions analysis;
   std::optional<DesignSpec> design;
 };

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <vector>
 
-#include "flexarm/chain/block_system.hpp"
-#include "flexarm/response/ports.hpp"
+#include "flexarm/chain/chain.hpp"
+#include "flexarm/detail/block_system.hpp"
+#include "flexarm/plant/plant.hpp"
 
 namespace flexarm {
 
@@ -132,21 +133,24 @@ ModeShape<Scalar> mode_shape(const BasicChain<Scalar>& chain, const Complex<Scal
   return out;
 }
 
-/// The values of the sensors in the (normalised) mode at `lambda`: c_ij = w_j(z_i) of eq. (4),
-/// with a rate sensor giving lambda times its angle.
+/// \brief The readings of the plant's sensors in the normalised mode at `lambda` (sec. 3.3.3).
+///
+/// c_ij = w_j(z_i) of eq. (4): column j of the modal model's C. A rate sensor reads lambda
+/// times its angle.
+/// \param plant the chain and its p sensors
+/// \param lambda an eigenvalue of the chain (1/time)
+/// \param residual if given, receives |A x| / (|A| |x|) of the null vector (small at a root)
+/// \return p values, in the plant's sensor order, for the mode normalised as ModeShape
 template <class Scalar>
-Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> mode_outputs(const BasicChain<Scalar>& chain, const Complex<Scalar>& lambda,
-                                                              const std::vector<BasicSensor<Scalar>>& sensors, Scalar* residual = nullptr) {
-  std::vector<detail::ChainPoint<Scalar>> points;
-  for (const auto& s : sensors)
-    if (s.kind == SensorKind::deflection || s.kind == SensorKind::slope) points.push_back({s.element, s.position});
-  detail::BlockSystem<Scalar> sys(chain, lambda, points);
+Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> mode_outputs(const BasicPlant<Scalar>& plant, const Complex<Scalar>& lambda,
+                                                              Scalar* residual = nullptr) {
+  const auto sys = detail::block_system(plant, lambda, /*with_loads=*/false);
   Scalar res = 0;
   auto x = detail::null_vector<Scalar>(sys, res);
   if (residual) *residual = res;
   detail::normalize_mode(sys, x);
-  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> c(static_cast<int>(sensors.size()));
-  for (std::size_t i = 0; i < sensors.size(); ++i) c(static_cast<int>(i)) = sys.output(sensors[i], x);
+  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> c(plant.outputs());
+  for (int i = 0; i < plant.outputs(); ++i) c(i) = detail::output(sys, plant.sensors()[static_cast<std::size_t>(i)], x);
   return c;
 }
 

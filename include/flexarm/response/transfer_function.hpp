@@ -4,55 +4,76 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <vector>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
 
-#include "flexarm/chain/block_system.hpp"
-#include "flexarm/chain/characteristic.hpp"
+#include "flexarm/detail/block_system.hpp"
 #include "flexarm/errors.hpp"
-#include "flexarm/response/ports.hpp"
+#include "flexarm/plant/plant.hpp"
 
 namespace flexarm {
 
 template <class Scalar>
 using ComplexMatrix = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
 
-/// G(s): p x m, entry (i, k) the response of sensor i to a unit input of actuator k, from the
-/// boundary-value problem of the whole chain (block form, see chain/block_system.hpp) — not a
-/// modal sum. Throws invalid_argument if a sensor or actuator does not fit the chain, or if s is
-/// an eigenvalue (to rounding), where G has a pole.
+namespace detail {
+
+/// G(s), or nothing when s is an eigenvalue of the chain to working precision (the block
+/// system is singular: a zero pivot, a non-finite solution, or a solution grown past
+/// 1 / (16 eps) relative to the data).
 template <class Scalar>
-ComplexMatrix<Scalar> transfer_function(const BasicChain<Scalar>& chain, const std::vector<BasicSensor<Scalar>>& sensors,
-                                        const std::vector<BasicActuator<Scalar>>& actuators, const Complex<Scalar>& s) {
-  FLEXARM_CHECK(!sensors.empty(), "sensors", "at least one sensor is needed");
-  FLEXARM_CHECK(!actuators.empty(), "actuators", "at least one actuator is needed");
-  for (std::size_t i = 0; i < sensors.size(); ++i) validate(sensors[i], chain, "sensors/" + std::to_string(i));
-  for (std::size_t k = 0; k < actuators.size(); ++k) validate(actuators[k], chain, "actuators/" + std::to_string(k));
-  std::vector<detail::ChainPoint<Scalar>> points, loads;
-  for (const auto& x : sensors)
-    if (x.kind == SensorKind::deflection || x.kind == SensorKind::slope) points.push_back({x.element, x.position});
-  for (const auto& a : actuators)
-    if (a.kind == ActuatorKind::point_force) loads.push_back({a.element, a.position});
-  detail::BlockSystem<Scalar> sys(chain, s, points, loads);
-  ComplexMatrix<Scalar> rhs(sys.size(), static_cast<int>(actuators.size()));
-  for (std::size_t k = 0; k < actuators.size(); ++k) rhs.col(static_cast<int>(k)) = sys.input(actuators[k]);
+std::optional<ComplexMatrix<Scalar>> try_transfer_function(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
+  using std::sqrt;
+  const auto sys = block_system(plant, s);
+  ComplexMatrix<Scalar> rhs(sys.size(), plant.inputs());
+  for (int k = 0; k < plant.inputs(); ++k) rhs.col(k) = input(sys, plant.actuators()[static_cast<std::size_t>(k)]);
   const auto lu = sys.factorize();  // banded LU: O(size) work instead of O(size^3)
   const ComplexMatrix<Scalar> x = lu.solve(rhs);
-  // an eigenvalue makes A singular: the solution blows up or the pivots vanish
-  // (max |.| from max |.|^2: one sqrt, not a hypot per entry)
-  using std::sqrt;
-  const Scalar growth =
-      sqrt(x.cwiseAbs2().maxCoeff()) * sys.max_abs_entry() / std::max(sqrt(rhs.cwiseAbs2().maxCoeff()), Scalar(1e-300));
-  FLEXARM_CHECK(lu.first_zero_pivot() < 0 && x.allFinite() &&
-                    growth < Scalar(1) / (Scalar(16) * NumericTraits<Scalar>::epsilon()),
-                "s",
-                "G(s) is evaluated at an eigenvalue of the chain (s = " << s.real() << (s.imag() < 0 ? " - " : " + ")
-                                                                          << std::abs(s.imag()) << "i)");
-  ComplexMatrix<Scalar> g(static_cast<int>(sensors.size()), static_cast<int>(actuators.size()));
-  for (std::size_t k = 0; k < actuators.size(); ++k) {
-    const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> col = x.col(static_cast<int>(k));
-    for (std::size_t i = 0; i < sensors.size(); ++i) g(static_cast<int>(i), static_cast<int>(k)) = sys.output(sensors[i], col);
+  // max |.| from max |.|^2: one sqrt, not a hypot per entry
+  const Scalar growth = sqrt(x.cwiseAbs2().maxCoeff()) * sys.max_abs_entry() /
+                        std::max(sqrt(rhs.cwiseAbs2().maxCoeff()), std::numeric_limits<Scalar>::min());
+  if (lu.first_zero_pivot() >= 0 || !x.allFinite() || !(growth < Scalar(1) / (Scalar(16) * NumericTraits<Scalar>::epsilon())))
+    return std::nullopt;
+  ComplexMatrix<Scalar> g(plant.outputs(), plant.inputs());
+  for (int k = 0; k < plant.inputs(); ++k) {
+    const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> col = x.col(k);
+    for (int i = 0; i < plant.outputs(); ++i) g(i, k) = output(sys, plant.sensors()[static_cast<std::size_t>(i)], col);
   }
   return g;
+}
+
+}  // namespace detail
+
+/// \brief The exact transfer function G(s) of the plant (sec. 3.3.4).
+///
+/// Solved from the boundary-value problem of the whole chain (detail/block_system.hpp), not a
+/// modal sum.
+/// \param plant the chain with its p sensors and m actuators (at least one of each)
+/// \param s the Laplace variable (1/time); s = j omega gives the frequency response
+/// \return p x m; entry (i, k) is sensor i's response to a unit input of actuator k (units of
+///   sensor i per unit of actuator k)
+/// \throws invalid_argument if the plant has no sensor or no actuator, or s is not finite
+/// \throws pole_error if s is an eigenvalue of the chain to working precision (G has a pole)
+/// \code
+/// const Plant plant(arm, {{SensorKind::joint_angle, 1}}, {{ActuatorKind::joint_torque, 1}});
+/// const complex g = transfer_function(plant, complex(0, 2.0))(0, 0);  // theta / tau at 2 rad/s
+/// \endcode
+template <class Scalar>
+ComplexMatrix<Scalar> transfer_function(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
+  using std::abs;
+  FLEXARM_CHECK(plant.outputs() > 0, "sensors", "at least one sensor is needed");
+  FLEXARM_CHECK(plant.inputs() > 0, "actuators", "at least one actuator is needed");
+  auto g = detail::try_transfer_function(plant, s);
+  if (!g) {
+    std::ostringstream message;
+    message << "s: G(s) is evaluated at an eigenvalue of the chain (s = " << s.real() << (s.imag() < 0 ? " - " : " + ")
+            << abs(s.imag()) << "i)";
+    throw pole_error(message.str());
+  }
+  return *std::move(g);
 }
 
 }  // namespace flexarm

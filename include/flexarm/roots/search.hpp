@@ -11,6 +11,7 @@
 #include "flexarm/chain/characteristic.hpp"
 #include "flexarm/roots/argument_principle.hpp"
 #include "flexarm/roots/muller.hpp"
+#include "flexarm/roots/root_order.hpp"
 
 namespace flexarm {
 
@@ -64,6 +65,19 @@ Scalar beta_growth(const BasicChain<Scalar>& chain) {
   for (const auto& e : chain.elements())
     if (const auto* b = std::get_if<BasicBeam<Scalar>>(&e)) g += b->length * pow(b->mu / b->EI, Scalar(0.25));
   return g;
+}
+
+/// The found roots (upper members) with their conjugates and the zero root's multiplicity, in
+/// the order of RootOrder.
+template <class Scalar>
+std::vector<Complex<Scalar>> with_conjugates(const std::vector<Complex<Scalar>>& upper, int zero_multiplicity) {
+  std::vector<Complex<Scalar>> all(static_cast<std::size_t>(zero_multiplicity), Complex<Scalar>(0));
+  for (const auto& r : upper) {
+    all.push_back(r);
+    if (r.imag() != Scalar(0)) all.push_back(std::conj(r));
+  }
+  sort_roots(all);
+  return all;
 }
 
 }  // namespace detail
@@ -211,15 +225,7 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     seeded_to = std::max(seeded_to, j_max);
 
     // order: magnitude, then imaginary part
-    std::vector<C> all;
-    for (int k = 0; k < zero_multiplicity; ++k) all.push_back(C(0));
-    for (const C& r : found) {
-      all.push_back(r);
-      if (r.imag() != 0) all.push_back(std::conj(r));
-    }
-    std::sort(all.begin(), all.end(), [](const C& a, const C& b) {
-      return abs(a) != abs(b) ? abs(a) < abs(b) : a.imag() < b.imag();
-    });
+    std::vector<C> all = detail::with_conjugates(found, zero_multiplicity);
     if (static_cast<int>(all.size()) <= options.count && g == Scalar(0) && !all.empty()) {
       // a chain without beams has finitely many roots: certify all of them at once with a
       // contour well beyond the largest
@@ -289,15 +295,7 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
     }
   }
   // not certified: report what was found, ordered, with the shortfall
-  std::vector<C> all;
-  for (int k = 0; k < zero_multiplicity; ++k) all.push_back(C(0));
-  for (const C& r : found) {
-    all.push_back(r);
-    if (r.imag() != 0) all.push_back(std::conj(r));
-  }
-  std::sort(all.begin(), all.end(), [](const C& a, const C& b) {
-    return abs(a) != abs(b) ? abs(a) < abs(b) : a.imag() < b.imag();
-  });
+  std::vector<C> all = detail::with_conjugates(found, zero_multiplicity);
   if (static_cast<int>(all.size()) > options.count) all.resize(static_cast<std::size_t>(options.count));
   for (const C& r : all) out.roots.push_back({r, characteristic(chain, r).relative, 0});
   out.status = Status::max_iterations;

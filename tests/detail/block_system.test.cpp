@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "flexarm/chain/block_system.hpp"
+#include "flexarm/detail/block_system.hpp"
+#include "flexarm/plant/plant.hpp"
 
 using namespace flexarm;
 using detail::BlockSystem;
@@ -64,7 +65,7 @@ TEST_CASE("block system: the banded solve equals the dense solve of matrix()", "
       INFO(c.name << ", s = " << s);
       const BlockSystem<double> sys(c.chain, s, c.points, c.loads);
       Eigen::MatrixXcd rhs(sys.size(), static_cast<int>(c.actuators.size()));
-      for (std::size_t k = 0; k < c.actuators.size(); ++k) rhs.col(static_cast<int>(k)) = sys.input(c.actuators[k]);
+      for (std::size_t k = 0; k < c.actuators.size(); ++k) rhs.col(static_cast<int>(k)) = detail::input(sys, c.actuators[k]);
       const Eigen::MatrixXcd x_dense = Eigen::PartialPivLU<Eigen::MatrixXcd>(sys.matrix()).solve(rhs);
       const auto lu = sys.factorize();
       REQUIRE(lu.first_zero_pivot() == -1);

@@ -11,6 +11,8 @@
 /// Each piece's equations couple only its two end nodes (and its theta), so with the columns in
 /// chain order A(s) is a band matrix and is solved by a band LU with the pivots of dense partial
 /// pivoting (detail/banded_lu.hpp): O(n) instead of O(n^3) at a few hundred unknowns.
+/// The system knows loads and measurement points only as places on the chain; what a sensor or
+/// an actuator is belongs to the plant (plant/plant.hpp), which maps them onto these.
 #pragma once
 
 #include <Eigen/Dense>
@@ -21,7 +23,6 @@
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/detail/banded_lu.hpp"
 #include "flexarm/errors.hpp"
-#include "flexarm/response/ports.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm::detail {
@@ -67,7 +68,7 @@ class BlockSystem {
       : chain_(&chain), s_(s) {
     using std::abs;
     using std::ceil;
-    FLEXARM_CHECK(std::isfinite(static_cast<double>(s.real())) && std::isfinite(static_cast<double>(s.imag())), "s",
+    FLEXARM_CHECK(detail::is_finite(s.real()) && detail::is_finite(s.imag()), "s",
                   "must be finite, got " << s.real() << (s.imag() < 0 ? " - " : " + ") << abs(s.imag()) << "i");
     Scalar z = 0;
     int beam_pieces = 0;
@@ -216,21 +217,13 @@ class BlockSystem {
     return sqrt(sum);
   }
 
-  /// Right-hand side for a unit input of actuator a.
-  Vector input(const BasicActuator<Scalar>& a) const {
-    Vector b = Vector::Zero(size_);
-    int row = 2;
-    for (std::size_t p = 0; p < pieces_.size(); ++p) {
-      const Piece& pc = pieces_[p];
-      if (a.kind == ActuatorKind::joint_torque && pc.kind == Piece::joint && pc.element == a.element)
-        b(row + 4) = C(1);
-      if (a.kind == ActuatorKind::point_force && pc.kind == Piece::load && pc.element == a.element &&
-          nodes_[p + 1].position == a.position)
-        b(row + kShear) = C(-1);  // V_right = V_left - F
-      row += pc.kind == Piece::joint ? 5 : 4;
-    }
-    return b;
-  }
+  /// Right-hand side for a unit torque across the rotary joint `element` (positive in the sense
+  /// of its angle theta).
+  Vector joint_torque_input(std::size_t element) const { return input_at(Piece::joint, element, Scalar(0)); }
+
+  /// Right-hand side for a unit lateral force at (element, position), positive in the sense of
+  /// w; the point must be one of the `loads` the system was built with.
+  Vector point_force_input(std::size_t element, Scalar position) const { return input_at(Piece::load, element, position); }
 
   /// Index of the node at (element, position): the last node there (after any point load).
   int node_at(std::size_t element, Scalar position) const {
@@ -251,15 +244,13 @@ class BlockSystem {
     return -1;
   }
 
-  /// The output of sensor `sensor` from a solution x.
-  C output(const BasicSensor<Scalar>& sensor, const Vector& x) const {
-    switch (sensor.kind) {
-      case SensorKind::joint_angle: return x(joint_unknown(sensor.element));
-      case SensorKind::joint_rate: return s_ * x(joint_unknown(sensor.element));
-      case SensorKind::deflection: return -x(4 * node_at(sensor.element, sensor.position) + kMinusW);
-      case SensorKind::slope: return x(4 * node_at(sensor.element, sensor.position) + kPsi);
-    }
-    return C(0);
+  /// theta of the rotary joint `element` in a solution x.
+  C joint_angle(std::size_t element, const Vector& x) const { return x(joint_unknown(element)); }
+
+  /// State component `component` (types.hpp) at (element, position) in a solution x; the point
+  /// must be a node (an element end or one of the `points` the system was built with).
+  C state_at(std::size_t element, Scalar position, int component, const Vector& x) const {
+    return x(4 * node_at(element, position) + component);
   }
 
   /// T of the part [x0, x1] of an element (x1 > x0).
@@ -278,6 +269,21 @@ class BlockSystem {
   }
 
  private:
+  /// The unit right-hand side of a joint torque (kind joint) or a point force (kind load).
+  Vector input_at(typename Piece::Kind kind, std::size_t element, Scalar position) const {
+    Vector b = Vector::Zero(size_);
+    int row = 2;
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      const Piece& pc = pieces_[p];
+      if (pc.kind == kind && pc.element == element) {
+        if (kind == Piece::joint) b(row + 4) = C(1);                            // k_eff theta - M = tau
+        else if (nodes_[p + 1].position == position) b(row + kShear) = C(-1);  // V_right = V_left - F
+      }
+      row += pc.kind == Piece::joint ? 5 : 4;
+    }
+    return b;
+  }
+
   /// Calls f(row, column, value) once for every entry of A(s) that is not structurally zero,
   /// columns in the public layout: the one statement of the equations, read by matrix(),
   /// banded(), multiply() and the norms.

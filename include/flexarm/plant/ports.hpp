@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Sensors (outputs) and actuators (inputs) attached to a chain.
+/// \brief Sensors (outputs) and actuators (inputs) attached to a chain; the plant (plant.hpp)
+/// holds them with the chain.
 #pragma once
 
 #include <string>

@@ -1,0 +1,2 @@
+// The target of the upward edge.
+#pragma once
