@@ -53,6 +53,7 @@ int run_design(const std::vector<std::string>& args) {
     std::ostringstream line;
     line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back())
          << ", kp " << it.position_gain << ", kv " << it.velocity_gain << ", error " << it.error;
+    if (it.step < 1) line << ", step " << it.step;
     if (it.index > 0) line << ", fit residual " << it.fit_residual;
     note(a, line.str());
   });
@@ -64,7 +65,9 @@ int run_design(const std::vector<std::string>& args) {
   write_output(a.output(), to_text(report));
   note(a, spec.name + ": " + to_string(result.status) + ": " + result.message);
   for (const auto& w : result.warnings) note(a, spec.name + ": warning: " + w);
-  return result.status == Status::converged ? exit_success : exit_not_met;
+  // exit 0 only for a closed loop that meets the specification (design/verdict.hpp), not for a
+  // loop that merely stopped on its rule
+  return result.specification_met ? exit_success : exit_not_met;
 }
 
 }  // namespace flexarm::cli

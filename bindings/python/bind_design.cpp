@@ -26,8 +26,8 @@ targets : sequence of complex
 model_order : int
     States of the modal model (default 2: the dominant pair).
 tolerance : float
-    Converged when every true dominant pole is within this of its target (1/time; default 1e-6,
-    the paper's six decimals).
+    Converged when every true dominant pole is within this of its target, relative to
+    |target| (dimensionless; default 1e-6, the paper's six decimals on poles of order one).
 max_iterations : int
     Iteration limit (default 20).
 check_modes : int
@@ -36,9 +36,17 @@ light_damping : float
     Damping ratio below which a mode is flagged (dimensionless; default 0.02).
 fit : FitOptions
     Sample points of the fit of B.
+method : str
+    ``"loop"`` (default): the model-update iteration; ``"exact"``: one joint, two target poles,
+    the closed-form gains (the loop still runs, for comparison).
+stability_margin : float
+    Every closed-loop root needs Re s < -stability_margin |s| (default 1e-9).
+max_fit_residual : float
+    The loop stops (diverged) when the fit residual of B exceeds this (default 0.5).
 )doc")
       .def(py::init([](std::vector<complex> targets, int model_order, double tolerance, int max_iterations,
-                       int check_modes, double light_damping, const FitOptions& fit) {
+                       int check_modes, double light_damping, const FitOptions& fit, const std::string& method,
+                       double stability_margin, double max_fit_residual) {
              DesignSpec d;
              d.targets = std::move(targets);
              d.model_order = model_order;
@@ -47,22 +55,36 @@ fit : FitOptions
              d.check_modes = check_modes;
              d.light_damping = light_damping;
              d.fit = fit;
+             d.method = enum_from_name<DesignMethod>(method, {{"loop", DesignMethod::loop}, {"exact", DesignMethod::exact}},
+                                                     "method", "design method");
+             d.stability_margin = stability_margin;
+             d.max_fit_residual = max_fit_residual;
              return d;
            }),
            arg("targets") = std::vector<complex>{}, arg("model_order") = DesignSpec{}.model_order,
            arg("tolerance") = DesignSpec{}.tolerance, arg("max_iterations") = DesignSpec{}.max_iterations,
            arg("check_modes") = DesignSpec{}.check_modes, arg("light_damping") = DesignSpec{}.light_damping,
-           arg("fit") = FitOptions{})
+           arg("fit") = FitOptions{}, arg("method") = "loop", arg("stability_margin") = DesignSpec{}.stability_margin,
+           arg("max_fit_residual") = DesignSpec{}.max_fit_residual)
       .def_property(
           "targets", [](const DesignSpec& d) { return to_array(d.targets); },
           [](DesignSpec& d, std::vector<complex> t) { d.targets = std::move(t); },
           "desired poles (1/time), 1-D complex; a complex target stands for its conjugate")
       .def_readwrite("model_order", &DesignSpec::model_order, "states of the modal model")
-      .def_readwrite("tolerance", &DesignSpec::tolerance, "|true - target| for convergence (1/time)")
+      .def_readwrite("tolerance", &DesignSpec::tolerance, "|true - target| / |target| for convergence (dimensionless)")
       .def_readwrite("max_iterations", &DesignSpec::max_iterations, "iteration limit")
       .def_readwrite("check_modes", &DesignSpec::check_modes, "closed-loop eigenvalues examined afterwards")
       .def_readwrite("light_damping", &DesignSpec::light_damping, "damping ratio flagged as light (dimensionless)")
       .def_readwrite("fit", &DesignSpec::fit, "FitOptions of the modal fit")
+      .def_property(
+          "method", [](const DesignSpec& d) { return std::string(to_string(d.method)); },
+          [](DesignSpec& d, const std::string& m) {
+            d.method = enum_from_name<DesignMethod>(m, {{"loop", DesignMethod::loop}, {"exact", DesignMethod::exact}}, "method",
+                                                    "design method");
+          },
+          "\"loop\" or \"exact\"")
+      .def_readwrite("stability_margin", &DesignSpec::stability_margin, "required Re s < -margin |s| (dimensionless)")
+      .def_readwrite("max_fit_residual", &DesignSpec::max_fit_residual, "fit residual at which the loop stops")
       .def("__repr__", [](const DesignSpec& d) {
         return "DesignSpec(targets=" + py::repr(py::cast(d.targets)).cast<std::string>() +
                ", model_order=" + std::to_string(d.model_order) + ", tolerance=" + repr_double(d.tolerance) +
@@ -86,6 +108,9 @@ fit : FitOptions
       .def_readonly("fit_residual", &Iteration::fit_residual, "relative residual of the fit of B (dimensionless)")
       .def_readonly("condition", &Iteration::condition, "condition number of the placement (dimensionless)")
       .def_readonly("error", &Iteration::error, "max over targets of |true pole - target| (1/time)")
+      .def_readonly("relative_error", &Iteration::relative_error,
+                    "max over targets of |true pole - target| / |target| (the stopping rule's; dimensionless)")
+      .def_readonly("step", &Iteration::step, "fraction of the placement's gain increment taken (step control)")
       .def("__repr__", [](const Iteration& i) {
         return "DesignIteration(index=" + std::to_string(i.index) + ", true_poles=" +
                py::repr(py::cast(i.true_poles)).cast<std::string>() + ", error=" + repr_double(i.error) + ")";
@@ -95,13 +120,62 @@ fit : FitOptions
       .def_readonly("eigenvalue", &Check::eigenvalue, "s (1/time)")
       .def_readonly("natural_frequency", &Check::natural_frequency, "|s| (rad/time)")
       .def_readonly("damping_ratio", &Check::damping_ratio, "-Re(s)/|s| (dimensionless)")
-      .def_readonly("lightly_damped", &Check::lightly_damped, "damping ratio below DesignSpec.light_damping (and stable)")
-      .def_readonly("unstable", &Check::unstable, "Re(s) > 0")
-      .def_readonly("placed", &Check::placed, "one of the poles the loop placed")
+      .def_readonly("placed", &Check::placed, "meets a target within the tolerance (relative to |target|)")
+      .def_readonly("unstable", &Check::unstable, "Re(s) >= -stability_margin |s|")
+      .def_readonly("dominates_targets", &Check::dominates_targets,
+                    "not placed, below the targets' natural frequency and slower than they are (sec. 4.3.3)")
+      .def_readonly("lightly_damped", &Check::lightly_damped, "stable, not placed, damping ratio below light_damping")
       .def("__repr__", [](const Check& c) {
         return "ModeCheck(eigenvalue=" + repr_complex(c.eigenvalue) + ", damping_ratio=" + repr_double(c.damping_ratio) +
                ", placed=" + (c.placed ? "True" : "False") + ")";
       });
+
+  py::class_<DesignVerdict<double>>(m, "DesignVerdict", R"doc(
+The verdict on a closed loop (design/verdict.hpp): ``specification_met`` only when the
+closed-loop roots are certified, every target is met by one of them, every root is stable and
+no other root below the targets decays slower than they do.
+)doc")
+      .def_readonly("specification_met", &DesignVerdict<double>::specification_met, "all of the conditions below")
+      .def_readonly("certified", &DesignVerdict<double>::certified, "the closed-loop root list is certified")
+      .def_readonly("targets_met", &DesignVerdict<double>::targets_met, "every target met within the tolerance")
+      .def_readonly("stable", &DesignVerdict<double>::stable, "every root has Re s < -stability_margin |s|")
+      .def_readonly("targets_dominant", &DesignVerdict<double>::targets_dominant, "no other root dominates the targets")
+      .def_readonly("modes", &DesignVerdict<double>::modes, "list of ModeCheck, every root of the list")
+      .def_readonly("failures", &DesignVerdict<double>::failures, "list of str: one per failed condition")
+      .def_readonly("warnings", &DesignVerdict<double>::warnings, "list of str: lightly damped modes")
+      .def("__repr__", [](const DesignVerdict<double>& v) {
+        return std::string("DesignVerdict(specification_met=") + (v.specification_met ? "True" : "False") + ")";
+      });
+
+  py::class_<ExactJointGains<double>>(m, "ExactJointGains", "The exact kp, kv of one joint for two target poles.")
+      .def_readonly("status", &ExactJointGains<double>::status, "converged, or failed with the reason")
+      .def_readonly("message", &ExactJointGains<double>::message, "str")
+      .def_readonly("position_gain", &ExactJointGains<double>::position_gain, "total kp (torque/rad)")
+      .def_readonly("velocity_gain", &ExactJointGains<double>::velocity_gain, "total kv (torque/(rad/time))");
+
+  py::class_<ExactDesign<double>>(m, "ExactDesign", "The exact one-joint design and its verdict.")
+      .def_readonly("gains", &ExactDesign<double>::gains, "ExactJointGains")
+      .def_readonly("verdict", &ExactDesign<double>::verdict, "DesignVerdict of the closed loop with these gains");
+
+  m.def("exact_joint_gains", &exact_joint_gains<double>, arg("chain"), arg("joint"), arg("targets"), R"doc(
+The total kp, kv of joint `joint` that make `targets` roots of the closed loop (closed form).
+
+The characteristic function is affine in the joint's impedance k + kp + (c + kv) s, so two
+evaluations give the impedance that makes a target a root, and two target poles fix kp, kv.
+
+Parameters
+----------
+chain : Chain
+    The arm (the joint's current gains are replaced).
+joint : int
+    Element index of the rotary joint.
+targets : sequence of complex
+    Two poles, or one complex pole standing for its pair (1/time).
+
+Returns
+-------
+ExactJointGains
+)doc");
 
   py::class_<Result>(m, "DesignResult", R"doc(
 The result of `design`: every iteration, the final gains, the higher-mode check and the status.
@@ -117,6 +191,11 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_readonly("joint", &Result::joint, "element index of the controlled joint")
       .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
       .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")
+      .def_readonly("verdict", &Result::verdict, "DesignVerdict of the closed loop with the final gains")
+      .def_readonly("specification_met", &Result::specification_met, "verdict.specification_met")
+      .def_property_readonly(
+          "method", [](const Result& r) { return std::string(to_string(r.method)); }, "the route that gave the gains")
+      .def_readonly("exact", &Result::exact, "ExactDesign for one joint and two targets, else None")
       .def_readonly("higher_modes", &Result::higher_modes, "list of ModeCheck: the first check_modes closed-loop eigenvalues")
       .def_readonly("higher_modes_certified", &Result::higher_modes_certified,
                     "whether the closed-loop eigenvalue list is certified (RootSet.certified)")
@@ -124,7 +203,7 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_readonly("higher_modes_counted", &Result::higher_modes_counted,
                     "closed-loop roots counted there by the argument principle (-1: unresolved)")
       .def_readonly("dominant_placed", &Result::dominant_placed,
-                    "False when the placed poles are not the lowest-frequency ones (sec. 4.3.3)")
+                    "the targets are met and no other root dominates them (sec. 4.3.3)")
       .def_readonly("warnings", &Result::warnings, "list of str")
       .def_readonly("closed_loop", &Result::closed_loop, "the Chain with the final gains (None if the loop failed early)")
       .def("__repr__", [](const Result& r) {

@@ -19,13 +19,24 @@ nlohmann::ordered_json complex_list(const std::vector<complex>& zs) {
   }
   return a;
 }
+nlohmann::ordered_json verdict_json(const DesignVerdict<double>& v) {
+  nlohmann::ordered_json j;
+  j["specification_met"] = v.specification_met;
+  j["certified"] = v.certified;
+  j["targets_met"] = v.targets_met;
+  j["stable"] = v.stable;
+  j["targets_dominant"] = v.targets_dominant;
+  j["failures"] = v.failures;
+  return j;
+}
 }  // namespace
 
 void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result, const std::string& name,
                    const DesignSpec& spec) {
   j["name"] = name;
   j["status"] = to_string(result.status);
-  j["specification_met"] = result.status == Status::converged;
+  j["specification_met"] = result.specification_met;
+  j["method"] = to_string(result.method);
   j["message"] = result.message;
   j["joint"] = result.joint;
   j["targets"] = complex_list(result.targets);
@@ -44,6 +55,8 @@ void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result
     e["velocity_gain"] = it.velocity_gain;
     e["fit_residual"] = it.fit_residual;
     e["condition"] = it.condition;
+    e["relative_error"] = it.relative_error;
+    e["step"] = it.step;
     iterations.push_back(e);
   }
   j["iterations"] = iterations;
@@ -53,9 +66,10 @@ void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result
     nlohmann::ordered_json e;
     eigenvalue_to_json(e, m.eigenvalue, 0.0);
     e.erase("residual");
-    e["lightly_damped"] = m.lightly_damped;
-    e["unstable"] = m.unstable;
     e["placed"] = m.placed;
+    e["unstable"] = m.unstable;
+    e["dominates_targets"] = m.dominates_targets;
+    e["lightly_damped"] = m.lightly_damped;
     modes.push_back(e);
   }
   j["higher_modes"] = modes;
@@ -63,6 +77,15 @@ void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result
                                    {"counted", result.higher_modes_counted},
                                    {"certified", result.higher_modes_certified}};
   j["dominant_placed"] = result.dominant_placed;
+  j["verdict"] = verdict_json(result.verdict);
+  if (result.exact) {
+    nlohmann::ordered_json x;
+    x["status"] = to_string(result.exact->gains.status);
+    x["message"] = result.exact->gains.message;
+    x["gains"] = {{"position_gain", result.exact->gains.position_gain}, {"velocity_gain", result.exact->gains.velocity_gain}};
+    x["verdict"] = verdict_json(result.exact->verdict);
+    j["exact"] = x;
+  }
   j["warnings"] = result.warnings;
 }
 

@@ -149,7 +149,8 @@ std::string format_complex(const complex& z) { return json::array({z.real(), z.i
 
 DesignSpec parse_design(const json& j, const std::string& p) {
   const Object o(j, p,
-                 {"targets", "model_order", "tolerance", "max_iterations", "check_modes", "light_damping", "fit"});
+                 {"targets", "model_order", "tolerance", "max_iterations", "check_modes", "light_damping", "fit", "method",
+                  "stability_margin", "max_fit_residual"});
   DesignSpec d;
   d.model_order = o.integer_or("model_order", d.model_order, 1, SpecLimits::max_model_order);
 
@@ -182,6 +183,14 @@ DesignSpec parse_design(const json& j, const std::string& p) {
   d.light_damping = o.number_or("light_damping", d.light_damping);
   check_nonnegative(d.light_damping, o.at("light_damping"));
   FLEXARM_CHECK(d.light_damping <= 1, o.at("light_damping"), "must be a damping ratio in [0, 1]");
+  const std::string method = o.string_or("method", to_string(d.method));
+  if (method == "exact") d.method = DesignMethod::exact;
+  else if (method != "loop") fail(o.at("method"), "unknown method \"" + printable(method) + "\" (expected loop or exact)");
+  d.stability_margin = o.number_or("stability_margin", d.stability_margin);
+  check_nonnegative(d.stability_margin, o.at("stability_margin"));
+  FLEXARM_CHECK(d.stability_margin < 1, o.at("stability_margin"), "must be below 1 (a fraction of |s|)");
+  d.max_fit_residual = o.number_or("max_fit_residual", d.max_fit_residual);
+  check_positive(d.max_fit_residual, o.at("max_fit_residual"));
   if (const json* f = o.find("fit")) {
     const Object fo(*f, o.at("fit"), {"points_per_eigenvalue", "offset"});
     d.fit.points_per_eigenvalue =
@@ -368,6 +377,9 @@ void write_spec(J& j, const ArmSpec& spec) {
     design["max_iterations"] = d.max_iterations;
     design["check_modes"] = d.check_modes;
     design["light_damping"] = d.light_damping;
+    design["method"] = to_string(d.method);
+    design["stability_margin"] = d.stability_margin;
+    design["max_fit_residual"] = d.max_fit_residual;
     J fit = J::object();
     fit["points_per_eigenvalue"] = d.fit.points_per_eigenvalue;
     fit["offset"] = d.fit.offset;

@@ -10,16 +10,41 @@
 
 namespace flexarm {
 
+/// Which route gives a design's gains.
+enum class DesignMethod {
+  loop,  ///< the paper's model-update iteration (sec. 4.1)
+  exact  ///< one joint, two target poles: the closed-form gains (design/exact_joint_gains.hpp)
+};
+
+inline const char* to_string(DesignMethod m) { return m == DesignMethod::exact ? "exact" : "loop"; }
+
 template <class Scalar>
 struct BasicDesignSpec {
   /// Desired poles of the modal model; a complex target stands for its conjugate too.
   std::vector<Complex<Scalar>> targets;
-  int model_order = 2;           ///< states of the modal model (default: the dominant pair)
-  Scalar tolerance = Scalar(1e-6);  ///< |true - target| for every dominant pole (the paper's 6 decimals)
+  int model_order = 2;              ///< states of the modal model (default: the dominant pair)
+  /// |true - target| / |target| for every dominant pole: the stopping rule and condition (a) of
+  /// the verdict. Relative, so that a design does not depend on the units (the paper's 6 decimals
+  /// on poles of order one).
+  Scalar tolerance = Scalar(1e-6);
   int max_iterations = 20;
-  int check_modes = 8;           ///< closed-loop eigenvalues examined after convergence
+  int check_modes = 8;              ///< closed-loop eigenvalues examined after the loop
   Scalar light_damping = Scalar(0.02);  ///< damping ratio below which a mode is flagged
   BasicFitOptions<Scalar> fit{};
+  DesignMethod method = DesignMethod::loop;
+  /// Condition (b) of the verdict: every closed-loop root needs Re s < -stability_margin |s|.
+  /// A safety margin above the roots' accuracy (~1e-12 relative), far below any damping a design
+  /// would call stable (the lightest mode of Table 4-2's designs has damping ratio ~1e-4).
+  Scalar stability_margin = Scalar(1e-9);
+  /// The loop stops (diverged) when the modal model's fit residual exceeds this: the dominant
+  /// poles no longer explain G(s) near them, so the next gains would be noise. Table 4-2's runs
+  /// stay below 0.02; a runaway design reaches 1.
+  Scalar max_fit_residual = Scalar(0.5);
+  int max_step_halvings = 4;        ///< step control: halvings of a gain increment that made the error grow
+  int stall_iterations = 6;         ///< iterations without a new smallest error before the loop stops (a cycle)
+  /// Above this condition number of C the output gains K C^-1 are refused: the measurements do
+  /// not observe the modelled modes independently.
+  Scalar max_output_condition = Scalar(1e12);
 };
 
 using DesignSpec = BasicDesignSpec<double>;

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// The design verdict (design/verdict.hpp) and the exact one-joint gains
+// (design/exact_joint_gains.hpp): issue 11's failure cases, each with its expected status and
+// message, and the loop checked against the exact solution over a grid of targets.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "flexarm/design/design_loop.hpp"
+#include "support/paper_example.hpp"
+
+using namespace flexarm;
+using Catch::Matchers::Contains;
+using flexarm::testing::paper_actuators;
+using flexarm::testing::paper_arm;
+using flexarm::testing::paper_cases;
+using flexarm::testing::paper_sensors;
+
+namespace {
+
+Plant paper_plant() { return Plant(paper_arm(), paper_sensors(), paper_actuators()); }
+
+bool any_contains(const std::vector<std::string>& lines, const std::string& part) {
+  for (const auto& l : lines)
+    if (l.find(part) != std::string::npos) return true;
+  return false;
+}
+
+/// An arm with an elbow mass and a tip mass (and inertias) on a soft actuated joint.
+Plant massive_plant() {
+  const Chain arm({Beam{0.6, 1.0, 1.0}, PointMass{0.2, 0.002}, RotaryJoint{1e-6, 0.0, 0.0, 0.0, true}, Beam{0.4, 0.8, 0.7},
+                   PointMass{0.3, 0.004}},
+                  Boundary::clamped, Boundary::free);
+  return Plant(arm, {{SensorKind::joint_angle, 2, 0.0, "angle"}, {SensorKind::joint_rate, 2, 0.0, "rate"}},
+               {{ActuatorKind::joint_torque, 2, 0.0, "torque"}});
+}
+
+}  // namespace
+
+TEST_CASE("exact gains: the targets are roots of the independent plain determinant", "[design][exact]") {
+  // D(s) is affine in the joint impedance, so two complex evaluations give kp, kv; checked here
+  // with the textbook product det P_h (chain/characteristic.hpp), which shares no code with the
+  // compound-form D the solve used. On this short chain the plain determinant is accurate to
+  // ~1e-14 relative to the size of its terms (|P_h| entries of order one at |s| ~ 2).
+  for (const auto& c : paper_cases()) {
+    const auto gains = exact_joint_gains(paper_arm(), 1, {c.target});
+    INFO(c.name << ": " << gains.message);
+    REQUIRE(gains.status == Status::converged);
+    const Chain closed = paper_arm().with_joint_gains(1, gains.position_gain, gains.velocity_gain);
+    const auto h = homogeneous_matrix(closed, c.target);
+    const double terms = std::abs(h(0, 0) * h(1, 1)) + std::abs(h(0, 1) * h(1, 0));
+    CHECK(std::abs(plain_determinant(closed, c.target)) <= 1e-12 * terms);
+  }
+}
+
+TEST_CASE("Table 4-2: the loop's final gains are the exact gains", "[design][exact][paper]") {
+  for (const auto& c : paper_cases()) {
+    DesignSpec spec;
+    spec.targets = {c.target};
+    const auto result = design(paper_plant(), spec);
+    INFO(c.name << ": " << result.message);
+    REQUIRE(result.status == Status::converged);
+    REQUIRE(result.exact.has_value());
+    REQUIRE(result.exact->gains.status == Status::converged);
+    // the loop stops within 1e-6 (relative) of the targets; the gains are smooth functions of
+    // the pole positions with sensitivities of order one here, so they agree to ~1e-5 relative
+    CHECK(result.position_gain == Approx(result.exact->gains.position_gain).epsilon(1e-5));
+    CHECK(result.velocity_gain == Approx(result.exact->gains.velocity_gain).epsilon(1e-5));
+    CHECK(result.specification_met);
+    CHECK(result.exact->verdict.specification_met);
+  }
+}
+
+TEST_CASE("an unstable closed loop is never reported as meeting the specification", "[design][verdict]") {
+  // issue 11: one angle sensor, model order 1, target -0.5: the loop places a real pole at -0.5
+  // while another closed-loop root sits at about +0.5
+  const Plant plant(paper_arm(), {{SensorKind::joint_angle, 1, 0.0, "angle"}}, paper_actuators());
+  DesignSpec spec;
+  spec.targets = {{-0.5, 0.0}};
+  spec.model_order = 1;
+  const auto result = design(plant, spec);
+  INFO(result.message);
+  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.verdict.stable);
+  bool unstable_flagged = false;
+  for (const auto& m : result.higher_modes)
+    if (m.unstable && m.eigenvalue.real() > 0) unstable_flagged = true;
+  CHECK(unstable_flagged);
+  CHECK(any_contains(result.verdict.failures, "is not stable"));
+}
+
+TEST_CASE("runaway gains: no stable design for the floppy arm at |s| = 4.2", "[design][verdict]") {
+  // issue 11: targets -3 +- 3j on case 3's arm made kp run to -8.5e103 over 20 iterations. With
+  // step control the loop now reaches the targets, and the verdict says why the closed loop is
+  // still no design (another root is unstable or slower); the exact solution agrees.
+  DesignSpec spec;
+  spec.targets = {{-3.0, 3.0}};
+  const auto result = design(paper_plant(), spec);
+  INFO(result.message);
+  for (const auto& f : result.verdict.failures) INFO(f);
+  CHECK_FALSE(result.specification_met);
+  CHECK((result.verdict.targets_met == false || result.verdict.stable == false || result.verdict.targets_dominant == false));
+  CHECK(std::isfinite(result.position_gain));
+  CHECK(std::isfinite(result.velocity_gain));
+  // the kept gains are those of an iterate, never beyond what the iteration reached sanely
+  // (the exact gains' size, within a few orders)
+  REQUIRE(result.exact.has_value());
+  const double scale = std::abs(result.exact->gains.position_gain) + std::abs(result.exact->gains.velocity_gain) + 1.0;
+  CHECK(std::abs(result.position_gain) <= 1e3 * scale);
+  CHECK(!result.verdict.failures.empty());
+  // the exact route agrees that these targets cannot be met with a stable loop
+  CHECK_FALSE(result.exact->verdict.specification_met);
+}
+
+TEST_CASE("the exact method is a design of its own, judged the same way", "[design][exact]") {
+  DesignSpec spec;
+  spec.targets = {{-1.36, 1.36}};
+  spec.method = DesignMethod::exact;
+  const auto result = design(paper_plant(), spec);
+  REQUIRE(result.exact.has_value());
+  CHECK(result.method == DesignMethod::exact);
+  CHECK(result.position_gain == result.exact->gains.position_gain);
+  CHECK(result.specification_met);
+  // more than two targets: no closed form, refused naming the field
+  spec.targets = {{-1.36, 1.36}, {-3.0, 0.0}, {-4.0, 0.0}};
+  spec.model_order = 4;
+  const Plant four(paper_arm(),
+                   {{SensorKind::joint_angle, 1, 0.0, "a1"}, {SensorKind::joint_rate, 1, 0.0, "r1"},
+                    {SensorKind::joint_angle, 1, 0.0, "a2"}, {SensorKind::joint_rate, 1, 0.0, "r2"}},
+                   paper_actuators());
+  CHECK_THROWS_WITH(design(four, spec), Contains("design/"));
+}
+
+TEST_CASE("property: the loop finds every design the exact solution shows feasible, and claims none that is not",
+          "[design][exact][property]") {
+  // issue 11's acceptance grid: damping 0.2 to 0.9, |s| 0.5 to 4, on the paper's arm and on an
+  // arm with elbow and tip masses. The exact gains are the independent truth: where their closed
+  // loop meets the specification (certified, stable, targets dominant), the loop must meet it
+  // too with the same gains (1e-5: the loop stops within 1e-6 of the poles); where it does not,
+  // the loop must not claim success.
+  int feasible = 0, found = 0, infeasible = 0;
+  for (const Plant& plant : {paper_plant(), massive_plant()}) {
+    for (const double zeta : {0.2, 0.45, 0.7, 0.9}) {
+      for (const double radius : {0.5, 1.2, 2.0, 3.0, 4.0}) {
+        DesignSpec spec;
+        spec.targets = {std::polar(radius, M_PI - std::acos(zeta))};
+        const auto result = design(plant, spec);
+        REQUIRE(result.exact.has_value());
+        const auto& exact = *result.exact;
+        INFO("zeta " << zeta << ", |s| " << radius << ": loop " << to_string(result.status) << " (" << result.message
+                     << "), exact " << exact.gains.message);
+        if (exact.gains.status == Status::converged && exact.verdict.specification_met) {
+          ++feasible;
+          CHECK(result.specification_met);
+          if (result.specification_met) {
+            ++found;
+            CHECK(result.position_gain == Approx(exact.gains.position_gain).epsilon(1e-5));
+            CHECK(result.velocity_gain == Approx(exact.gains.velocity_gain).epsilon(1e-5));
+          }
+        } else {
+          ++infeasible;
+          CHECK_FALSE(result.specification_met);
+        }
+      }
+    }
+  }
+  std::printf("design grid: %d feasible (loop found %d), %d infeasible\n", feasible, found, infeasible);
+  CHECK(feasible > 0);
+  CHECK(infeasible > 0);
+}
