@@ -198,7 +198,9 @@ TEST_CASE("cantilever with a tip spring to ground", "[elements][lumped]") {
     worst = std::max(worst, static_cast<double>(std::abs(r - expected[i]) / std::abs(expected[i])));
   }
   INFO("worst relative error " << worst);
-  CHECK(worst <= 1e-10);  // the issue's closed-form bound
+  // the closed-form bound of closed_forms.test.cpp (a simple root to ~2 c eps, from the
+  // conditioning of D; 1e-13 is a margin of ~100), where the former 1e-10 let five digits go
+  CHECK(worst <= 1e-13);
 }
 
 TEST_CASE("a very stiff joint converges to the locked chain", "[elements][lumped]") {
@@ -237,12 +239,11 @@ TEST_CASE("bad lumped parameters throw invalid_argument naming the field", "[ele
              Catch::Contains("/chain/0/center_offset"));
 }
 
-TEST_CASE("known issue: lumped-only chains (finite spectrum) and |s| ~ 1e77", "[elements][lumped][!mayfail]") {
-  // Reported to the owners of roots/search.hpp and of the lumped compounds; runs, but does not
-  // fail the suite, until fixed.
+TEST_CASE("lumped-only chains (finite spectrum) and |s| ~ 1e77", "[elements][lumped]") {
+  // Formerly a [!mayfail] "known issue", which could never fail the suite; both parts pass now.
   // (1) A chain without beams has a polynomial D(s) with finitely many roots. find_eigenvalues
-  //     places its certifying contour between the N-th and the (N+1)-th root found, so when N
-  //     is at least the number of roots it can never certify.
+  //     placed its certifying contour between the N-th and the (N+1)-th root found, so when N
+  //     was at least the number of roots it could never certify.
   const Chain pendulum({RotaryJoint{5.0, 0.3}, RigidLink{0.7}, PointMass{1.3, 0.04}}, Boundary::clamped,
                        Boundary::free);
   RootSearchOptions<double> options;
@@ -253,14 +254,27 @@ TEST_CASE("known issue: lumped-only chains (finite spectrum) and |s| ~ 1e77", "[
     CHECK(found.certified);
   }
   // (2) compound2 of a point mass's T has the entry m J s^4, which overflows near
-  //     |s| ~ (1e308 / (m J))^(1/4) ~ 1e77; D then comes out as an exact 0 with relative 0 (a
-  //     fake exact root) or as NaN. The search's seeds for beamless chains (10^(phi - 3)) reach
-  //     there, and find_eigenvalues(count = 3) of this oscillator reports s ~ -1e77 - 8e76 i.
+  //     |s| ~ (1e308 / (m J))^(1/4) ~ 1e77; D came out as an exact 0 with a huge log scale (a
+  //     fake exact root: the NaN minors slipped past the normalisation) and the search's seeds
+  //     for beamless chains (10^(phi - 3)) reach there: find_eigenvalues(count = 3) of this
+  //     oscillator reported s ~ -1e77 - 8e76 i. detail::apply_lumped_compound now scales T
+  //     before forming its minors, and characteristic() reports a non-finite vector as NaN.
+  //     D there is m s^2 + c s + k (the ratio test above) ~ 0.8 s^2: finite, and not 0.
   const Chain oscillator({PointMass{0.8, 0.2}, TranslationalSpring{20.0, 0.9}}, Boundary::sliding, Boundary::free);
   const auto d = characteristic(oscillator, complex(-7.8e76, -1.04e77));
   INFO("D = " << d.value.mantissa << " exp " << d.value.log_scale << ", relative " << d.relative);
   CHECK(d.value.mantissa != complex(0));
   CHECK(std::isfinite(std::abs(d.value.mantissa)));
+  // and it is the right number: D / (m s^2 + c s + k) is the same constant as at s = i
+  // (|D| ~ 1e154 is still a finite double). D = mantissa e^log_scale carries the rounding of
+  // log_scale ~ 355 as an absolute error, i.e. ~|log_scale| eps relative in D (measured 6e-14);
+  // with a handful of roundings on top, (8 + 4 |log_scale|) eps = 3e-13
+  auto polynomial = [](complex s) { return 0.8 * s * s + 0.9 * s + 20.0; };
+  const complex big(-7.8e76, -1.04e77);
+  const complex ratio_big = d.value.value() / polynomial(big);
+  const complex ratio_one = characteristic(oscillator, complex(0, 1)).value.value() / polynomial(complex(0, 1));
+  INFO("D / p at |s| = 1.3e77: " << ratio_big << ", at s = i: " << ratio_one);
+  CHECK(std::abs(ratio_big - ratio_one) <= (8 + 4 * std::abs(d.value.log_scale)) * kEps * std::abs(ratio_one));
   options.count = 3;
   const auto spurious = find_eigenvalues(oscillator, options);
   for (const auto& r : spurious.roots) CHECK(std::abs(r.value) < 1e3);

@@ -119,11 +119,12 @@ TEST_CASE("argument principle on a function far outside the double range", "[roo
   CHECK(n.count == 2);
 }
 
-TEST_CASE("known issue: an aliased (under-sampled) contour can report an impossible count as reliable",
-          "[roots][argument_principle][!mayfail]") {
-  // Reported to the owner of roots/argument_principle.hpp. With the default 32 samples the
-  // function above aliases and the count comes out negative (measured -86) with reliable =
-  // true. A count of zeros can never be negative, so at least that must not be "reliable".
+TEST_CASE("an aliased (under-sampled) contour never reports an impossible count as reliable",
+          "[roots][argument_principle]") {
+  // With the default 32 samples the function above aliases and the winding comes out negative
+  // (it was -86, with reliable = true, before roots/argument_principle.hpp was fixed). A count
+  // of zeros can never be negative, so such a count must not be "reliable". (This was a
+  // [!mayfail] case, which could never fail the suite; it passes now and guards the fix.)
   auto f = [](const complex& s) {
     const complex s2 = s * s;
     return Scaled{std::exp(complex(0, s2.imag())) * (s2 - 1.0), s2.real()};

@@ -85,13 +85,16 @@ CharacteristicValue<Scalar> characteristic(const BasicChain<Scalar>& chain, cons
   // the slow path of the original per-element normalisation: exact max |y_p|, early exit on a
   // zero or non-finite vector; returns false on early exit
   auto normalise = [&](CharacteristicValue<Scalar>& early) {
-    const Scalar norm = y.cwiseAbs().maxCoeff();
-    if (!(norm > Scalar(0)) || !std::isfinite(static_cast<double>(norm))) {
-      // an exactly zero vector is a true zero of D; an overflowed one (lumped entries like
-      // m J s^4 beyond ~1e77) is reported as NaN, never as a false exact root
+    // a vector with an inf or NaN entry is reported as NaN, never as a false exact root: the
+    // maximum below is not defined with NaN entries (Eigen's maxCoeff may skip them, which
+    // once let a NaN vector through as an exact zero with a huge log scale)
+    const Scalar norm = y.allFinite() ? y.cwiseAbs().maxCoeff() : std::numeric_limits<Scalar>::quiet_NaN();
+    const bool finite = std::isfinite(norm);  // the modulus of a finite entry may overflow
+    if (!finite || !(norm > Scalar(0))) {
+      // an exactly zero (finite) vector is a true zero of D
       const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-      early = norm == Scalar(0) ? CharacteristicValue<Scalar>{{Complex<Scalar>(0), log_scale}, Scalar(0)}
-                                : CharacteristicValue<Scalar>{{Complex<Scalar>(nan, nan), log_scale}, nan};
+      early = finite ? CharacteristicValue<Scalar>{{Complex<Scalar>(0), log_scale}, Scalar(0)}
+                     : CharacteristicValue<Scalar>{{Complex<Scalar>(nan, nan), log_scale}, nan};
       return false;
     }
     y /= norm;

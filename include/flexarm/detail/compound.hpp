@@ -10,7 +10,10 @@
 /// exp((+-1 +- i) beta), whose growth is the growth of the minors themselves.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <utility>
 
 #include "flexarm/types.hpp"
@@ -42,6 +45,31 @@ Eigen::Matrix<typename Derived::Scalar, 6, 6> compound2(const Eigen::MatrixBase<
     }
   }
   return c;
+}
+
+/// y <- C2(t) y for the T of a lumped element, returning the log of a scale factor taken out
+/// of y. The minors of T are products of two entries: a point mass has m J s^4 among them,
+/// which overflows for |s| beyond ~(max / (m J))^(1/4) ~ 1e77 although every entry of T is
+/// finite, and the overflowed (or inf - inf = NaN) entries would make D a fake exact zero or
+/// NaN. Where the largest entry a exceeds min^(-1/4) (~1e77 for double) T is divided by a
+/// first: C2(T / a) = C2(T) / a^2, so the minors stay below ~1, and 2 log a goes to the log
+/// scale. Below that bound the plain product is used, bit for bit as before.
+template <class Scalar>
+Scalar apply_lumped_compound(const TransferMatrix<Scalar>& t, CompoundVector<Scalar>& y) {
+  using std::abs;
+  using std::log;
+  using std::sqrt;
+  Scalar big = 0;  // |Re| + |Im| >= |t_ij|, and inf or NaN if the entry is
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) big = std::max(big, abs(t(i, j).real()) + abs(t(i, j).imag()));
+  const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+  if (!(big > limit)) {  // the usual case (and NaN, which then propagates as NaN)
+    y = compound2(t) * y;
+    return Scalar(0);
+  }
+  const TransferMatrix<Scalar> scaled = t / big;  // an infinite entry gives NaN, reported as such
+  y = compound2(scaled) * y;
+  return Scalar(2) * log(big);
 }
 
 }  // namespace flexarm::detail

@@ -31,8 +31,7 @@ struct BasicPointMass {
   }
 
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    y = detail::compound2(transfer_matrix(s)) * y;
-    return Scalar(0);
+    return detail::apply_lumped_compound(transfer_matrix(s), y);
   }
 };
 

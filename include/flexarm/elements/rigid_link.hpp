@@ -30,8 +30,7 @@ struct BasicRigidLink {
   }
 
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    y = detail::compound2(transfer_matrix(s)) * y;
-    return Scalar(0);
+    return detail::apply_lumped_compound(transfer_matrix(s), y);
   }
 };
 
@@ -60,8 +59,7 @@ struct BasicRigidBody {
   }
 
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    y = detail::compound2(transfer_matrix(s)) * y;
-    return Scalar(0);
+    return detail::apply_lumped_compound(transfer_matrix(s), y);
   }
 };
 
