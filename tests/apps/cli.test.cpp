@@ -78,16 +78,21 @@ Run run(const std::string& args, const std::string& stdin_file = "") {
   return r;
 }
 
+/// The suite always builds flexarm_design (tests/CMakeLists.txt passes its path): a missing
+/// binary is a failure of the test, never a silent pass with zero assertions.
+void require_binary() {
+  INFO("FLEXARM_DESIGN_EXE = '" << kExe << "' (empty: the flexarm_design target was not configured)");
+  REQUIRE_FALSE(kExe.empty());
+  REQUIRE(fs::is_regular_file(kExe));
+}
+
 bool one_line(const std::string& s) { return !s.empty() && s.back() == '\n' && std::count(s.begin(), s.end(), '\n') == 1; }
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 }  // namespace
 
 TEST_CASE("analyze the Fig. 4-1 example: exit 0 and the paper's first eigenvalue", "[apps][cli]") {
-  if (kExe.empty()) {
-    WARN("flexarm_design was not built (FLEXARM_BUILD_APPS=OFF)");
-    return;
-  }
+  require_binary();
   const Run r = run("analyze " + quote(kExample.string()));
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -107,7 +112,7 @@ TEST_CASE("analyze the Fig. 4-1 example: exit 0 and the paper's first eigenvalue
 }
 
 TEST_CASE("analyze options: --output, --quiet, --eigenvalues, --modes, standard input", "[apps][cli]") {
-  if (kExe.empty()) return;
+  require_binary();
   ScratchDir dir;
   const fs::path out = dir.path / "report.json";
   SECTION("--output writes the file atomically and nothing to stdout") {
@@ -139,7 +144,7 @@ TEST_CASE("analyze options: --output, --quiet, --eigenvalues, --modes, standard 
 }
 
 TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no output file", "[apps][cli]") {
-  if (kExe.empty()) return;
+  require_binary();
   // what each file's message must start with, after "flexarm_design: error: " ("@" stands for the
   // file's path: errors before or outside the schema name the file)
   const std::map<std::string, std::string> expected = {
@@ -210,7 +215,7 @@ TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no o
 }
 
 TEST_CASE("standard input is bounded like a file", "[apps][cli]") {
-  if (kExe.empty()) return;
+  require_binary();
   ScratchDir dir;
   const fs::path big = dir.path / "big.json";
   std::ofstream(big) << "{\"description\": \"" << std::string((std::size_t(16) << 20) + 1, 'x') << "\"}";
@@ -220,7 +225,7 @@ TEST_CASE("standard input is bounded like a file", "[apps][cli]") {
 }
 
 TEST_CASE("a failed run leaves an existing output file as it was", "[apps][cli]") {
-  if (kExe.empty()) return;
+  require_binary();
   ScratchDir dir;
   const fs::path out = dir.path / "report.json";
   std::ofstream(out) << "previous report\n";
@@ -231,7 +236,7 @@ TEST_CASE("a failed run leaves an existing output file as it was", "[apps][cli]"
 }
 
 TEST_CASE("command-line errors: exit 2 with one line; --help and --version exit 0", "[apps][cli]") {
-  if (kExe.empty()) return;
+  require_binary();
   const std::string spec = quote(kExample.string());
   struct Case {
     std::string args;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -89,9 +90,19 @@ TEST_CASE("the analysis report JSON has every documented field at full precision
 }
 
 TEST_CASE("natural frequency and damping ratio", "[io][report]") {
-  CHECK(natural_frequency({-3, 4}) == 5);
-  CHECK(damping_ratio({-3, 4}) == Approx(0.6));
-  CHECK(damping_ratio({-1, 1}) == Approx(std::sqrt(0.5)));
+  // The poles of s^2 + 2 zeta omega s + omega^2 = 0, by the quadratic formula (not the polar
+  // form these functions use), give back omega and zeta. A few roundings: 4e-15 relative for
+  // omega, 1e-14 for zeta (near zeta = 1, 4c - b^2 cancels and Im s carries ~eps / (1 - zeta^2),
+  // which moves |s| and zeta by only (1 - zeta^2) times that)
+  for (const auto& [omega, zeta] : {std::pair{5.0, 0.6}, std::pair{0.0049, 0.05}, std::pair{150.0, 0.7071067811865476},
+                                    std::pair{3.0, 0.999}}) {
+    const double b = 2 * zeta * omega, c = omega * omega;
+    const complex s(-b / 2, std::sqrt(4 * c - b * b) / 2);
+    INFO("omega " << omega << " zeta " << zeta << ": s = " << s);
+    CHECK(std::abs(natural_frequency(s) - omega) <= 4e-15 * omega);
+    CHECK(std::abs(damping_ratio(s) - zeta) <= 1e-14 * zeta);
+    CHECK(std::abs(damping_ratio(std::conj(s)) - zeta) <= 1e-14 * zeta);  // either member of the pair
+  }
   CHECK(damping_ratio({2, 0}) == -1);
   CHECK(std::signbit(damping_ratio({-0.0, 1})) == false);  // undamped: 0, not -0
   CHECK(std::isnan(damping_ratio({0, 0})));

@@ -2,6 +2,7 @@
 #include "flexarm/io/spec.hpp"
 
 #include <catch2/catch.hpp>
+#include <sys/fsuid.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -398,8 +399,33 @@ TEST_CASE("load_spec rejects unusable paths, naming them", "[io][spec]") {
   const std::string locked = (dir / "locked.json").string();
   std::ofstream(locked) << read_text(kSpecs + "case1_stiff.json");
   fs::permissions(locked, fs::perms::none);
-  if (::geteuid() != 0)  // root reads files whatever their permissions
-    CHECK(starts_with(message(locked), locked + ": cannot open: "));
+  {
+    // Root reads files whatever their permissions (CAP_DAC_OVERRIDE), and the suite runs as
+    // root, so the open is done with the file-system uid of `nobody`: a change of fsuid from 0
+    // drops the file-system capabilities of this thread (setfsuid(2)), and setting it back to 0
+    // restores them (the guard does so even if a REQUIRE throws). For a non-root user the file
+    // is unreadable anyway and no fsuid change is made. The directory is made 0755 so that
+    // `nobody` can still stat the file: only the open fails.
+    fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                             fs::perms::others_exec);
+    constexpr uid_t nobody = 65534;
+    struct FsuidGuard {
+      bool active = ::geteuid() == 0;
+      ~FsuidGuard() {
+        if (active) ::setfsuid(0);
+      }
+    } guard;
+    if (guard.active) {
+      ::setfsuid(nobody);
+      REQUIRE(::setfsuid(nobody) == static_cast<int>(nobody));  // setfsuid returns the current fsuid
+    }
+    const std::string got = message(locked);
+    if (guard.active) {
+      ::setfsuid(0);
+      REQUIRE(::setfsuid(0) == 0);  // the capabilities are back for the rest of the suite
+    }
+    CHECK(got == locked + ": cannot open: Permission denied");
+  }
 
   // a file error inside the document still starts with the pointer
   const std::string bad = (dir / "bad.json").string();
