@@ -82,8 +82,20 @@ TEST_CASE("R_stiffness: the least-inertia split meets the clamped frequency exac
   const auto k = stiffness_design(p, s.torque);
   REQUIRE(k.status == Status::converged);
   CHECK(k.clamped_frequency.certified);
-  // 1e-8: the options' verification tolerance; the exact solve achieves ~1e-15
-  CHECK(k.frequency_error <= 1e-8);
+  // The design's own check (frequency_error <= 1e-8) is what `converged` already means; check
+  // the design independently instead: the same arm with the design's radius and drive area,
+  // rebuilt and searched in long double, has its fundamental at the required frequency. The
+  // exact drive solve reaches ~1e-15; the radius and area carry one double rounding each,
+  // which moves omega by ~1e-16; 1e-12 is a margin of ~1000 (and 1e4 below the old 1e-8).
+  BasicArm<long double> arm_ld;
+  arm_ld.length = 1.4L;
+  arm_ld.payload_mass = 10.0L;
+  arm_ld.link_material = materials::steel<long double>();
+  arm_ld.drive_material = materials::steel<long double>();
+  const auto f_ld = clamped_frequency(arm_ld.clamped_chain(static_cast<long double>(k.radius), static_cast<long double>(k.drive_area)));
+  REQUIRE(f_ld.certified);
+  CHECK(static_cast<double>(std::abs(f_ld.value - static_cast<long double>(p.required_clamped_frequency()))) <=
+        1e-12 * p.required_clamped_frequency());
   CHECK(k.min_radius > s.radius);
   CHECK(k.radius > k.min_radius);
   CHECK(k.drive_area >= p.arm.drive_area_for_torque(s.torque, k.radius));

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -76,9 +77,71 @@ TEST_CASE("the headline example of the steel spec", "[sizing][io][paper]") {
   // sec. 2.3: pi rad in 1 s strength-limited -> "approximately 1.5 rad" stiffness-limited;
   // this model with the spec's 10 Hz servo: 1.79 rad (docs/sizing.md explains the gap)
   CHECK(d.angle_strength == Approx(3.141592653589793).epsilon(1e-15));
-  CHECK(d.angle_stiffness == Approx(1.788291).epsilon(1e-6));
-  CHECK(d.strength.radius == Approx(0.016920).epsilon(1e-4));
-  CHECK(d.stiffness.radius == Approx(0.06296).epsilon(1e-3));
+  REQUIRE(d.stiffness_governs);
+  REQUIRE_FALSE(d.stiffness.drive_strength_governs);  // the drive is sized by the frequency alone
+  const Arm& arm = spec.problem.arm;
+  const double pi = 3.14159265358979323846, L = arm.length, m = arm.payload_mass, q = arm.inner_ratio;
+  const double rho = arm.link_material.density, sigma = arm.link_material.allowable_stress;
+  // J about the elbow by hand: the hollow tube mu = rho pi (1 - q^2) R^2 over L, the payload at L
+  // (with its own inertia, 0 in this spec)
+  auto joint_inertia = [&](double R) { return rho * pi * (1 - q * q) * R * R * L * L * L / 3 + m * L * L + arm.payload_inertia; };
+
+  // R_strength, independently of the design's Newton on the cubic: bisect the root stress
+  // sigma_max = M R / I = allowable, I = pi (R^4 - (qR)^4) / 4, under the bang-bang torque
+  // M = 4 J(R) theta / T^2. 200 halvings: exact to rounding.
+  const double theta_over_T2 = spec.problem.angle / (spec.problem.time * spec.problem.time);
+  double lo = 1e-4, hi = 1.0;
+  for (int it = 0; it < 200; ++it) {
+    const double R = (lo + hi) / 2;
+    const double I = pi * (R * R * R * R) * (1 - q * q * q * q) / 4;
+    (4 * joint_inertia(R) * theta_over_T2 * R / I > sigma ? lo : hi) = R;
+  }
+  const double strength_radius = (lo + hi) / 2;
+  INFO(std::setprecision(15) << "R_strength: design " << d.strength.radius << ", bisection " << strength_radius);
+  // 1e-10: the design's Newton stops at a relative step of 1e-10 (SizingOptions::radius_tolerance)
+  CHECK(d.strength.radius == Approx(strength_radius).epsilon(1e-10));
+
+  // R_stiffness, independently of the design's affine drive solve and golden section: the
+  // least-inertia radius of J_elbow + J_shoulder, each R with the drive area that puts the
+  // clamped fundamental at the required frequency, found by bisecting the root search's
+  // frequency over the area (monotone: a stiffer drive raises it) to 1e-14 relative.
+  const double omega = spec.problem.required_clamped_frequency();
+  auto area_for = [&](double R) {
+    double a_lo = 1e-9, a_hi = 1e-1;
+    while (a_hi - a_lo > 1e-14 * a_hi) {
+      const double a = std::sqrt(a_lo * a_hi);
+      const auto f = clamped_frequency(arm.clamped_chain(R, a));
+      REQUIRE(f.certified);
+      (f.value < omega ? a_lo : a_hi) = a;
+    }
+    return std::sqrt(a_lo * a_hi);
+  };
+  auto objective = [&](double R) { return arm.actuator_inertia(R, area_for(R)).total(); };  // shoulder weight 1
+  // The vertex of the parabola through R0 (1 - h), R0, R0 (1 + h) is the minimiser up to a
+  // term ~h^2 R0 (the cubic term of the objective); two step sizes and Richardson's
+  // (4 v(h/2) - v(h)) / 3 remove it, leaving ~h^4 ~ 1e-12 and the noise of the objective
+  // (~1e-13 relative, from the area's bisection) divided by its curvature over the step:
+  // ~1e-13 / (h / 2)^2 x h / 2 ~ 2e-10 relative.
+  const double R0 = d.stiffness.radius, f0 = objective(R0);
+  auto vertex = [&](double h) {
+    const double fm = objective(R0 * (1 - h)), fp = objective(R0 * (1 + h));
+    return R0 * (1 - h * (fp - fm) / (2 * (fp - 2 * f0 + fm)));
+  };
+  const double h = 2e-3;
+  const double stiffness_radius = (4 * vertex(h / 2) - vertex(h)) / 3;
+  INFO(std::setprecision(15) << "R_stiffness: design " << d.stiffness.radius << ", independent minimiser " << stiffness_radius);
+  // 1e-6: the design's golden section stops at a bracket of 1e-7 R
+  // (SizingOptions::optimum_tolerance); a margin of 10 over it and of ~5000 over the vertex's error
+  CHECK(d.stiffness.radius == Approx(stiffness_radius).epsilon(1e-6));
+
+  // the headline number: theta moved in T by the same torque, pi J(R_strength) / J(R_stiffness),
+  // from the two independent radii. d ln J / d ln R <= 2, so the radii's errors carry over at
+  // most doubled: 2e-6 from R_stiffness's 1e-6 bound.
+  const double angle = spec.problem.angle * joint_inertia(strength_radius) / joint_inertia(stiffness_radius);
+  INFO(std::setprecision(15) << "angle moved stiffness-limited: design " << d.angle_stiffness << ", independent " << angle);
+  CHECK(d.angle_stiffness == Approx(angle).epsilon(2e-6));
+  // this model's headline figure (docs/sizing.md: 1.79 rad against the paper's "about 1.5")
+  CHECK(angle == Approx(1.788291).epsilon(1e-6));
 }
 
 TEST_CASE("materials in a spec: built-in, overridden, custom; the drive's own", "[sizing][io]") {
@@ -169,10 +232,10 @@ TEST_CASE("the report: JSON fields and one CSV row per sweep point", "[sizing][i
 
 TEST_CASE("flexarm_design sizing: report, CSV and exit codes", "[sizing][cli]") {
   const std::string exe = FLEXARM_DESIGN_EXE;
-  if (exe.empty() || !std::filesystem::exists(exe)) {
-    WARN("flexarm_design is not built; the CLI test is skipped");
-    return;
-  }
+  // the suite always builds flexarm_design: a missing binary fails, it does not skip
+  INFO("FLEXARM_DESIGN_EXE = '" << exe << "'");
+  REQUIRE_FALSE(exe.empty());
+  REQUIRE(std::filesystem::is_regular_file(exe));
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("flexarm_sizing_cli_" + std::to_string(std::rand()));
   fs::create_directories(dir);
