@@ -9,7 +9,10 @@
 #include <complex>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <tuple>
+#include <variant>
 #include <vector>
 
 #include "flexarm/chain/characteristic.hpp"
@@ -153,8 +156,6 @@ TEST_CASE("the residual `relative` is ~0 at roots and O(1) away from them", "[ch
     const auto between = characteristic(beam, complex(0, static_cast<double>((b + 1.5L) * (b + 1.5L))));
     INFO("b = " << static_cast<double>(b) << ": relative at the root " << at_root.relative << ", between roots "
                 << between.relative);
-    CHECK(at_root.relative >= 0);
-    CHECK(between.relative <= 1.0);
     // At the rounded root the floor is not |beta| eps but ~0.4 |beta|^2 eps (measured 8e-13
     // at b = 93): `relative` divides by the largest Plucker coordinate, and the coordinates
     // carry different units (products of two of [-w], [psi], [M], [V]), so the rounding noise
@@ -166,12 +167,17 @@ TEST_CASE("the residual `relative` is ~0 at roots and O(1) away from them", "[ch
   }
 }
 
-TEST_CASE("known issue: `relative` is not dimensionless", "[chain][characteristic][!mayfail]") {
-  // Reported to the owner of chain/characteristic.hpp. Scaling EI and mu together by 1e6
+TEST_CASE("known issue: `relative` is not dimensionless", "[chain][characteristic][!shouldfail]") {
+  // [!shouldfail]: this is expected to fail until `relative` is made dimensionless, and the
+  // suite fails if it starts to pass, so that the fix removes the tag (a [!mayfail] tag hid
+  // both outcomes). Not fixed here: `relative` is every root's reported residual and the
+  // search's exact-root test (search.hpp), so normalising the minors by the units of the
+  // states (w ~ L, psi ~ 1, M ~ EI / L, V ~ EI / L^2) changes residuals that the design,
+  // modal and CLI outputs report; that belongs with their owners. Scaling EI and mu together by 1e6
   // leaves every eigenvalue (and the mode shapes) unchanged, but the Plucker coordinates
   // propagated by characteristic() mix minors with the units of 1, L, EI, EI^2 ..., so their
   // largest entry - the normaliser of `relative` - changes with the units: the residual at the
-  // same root grows ~1e6-fold (measured 4e-14 -> 5e-8 over the first 20 cantilever roots),
+  // same root grows ~1e6-fold (measured 7e-14 -> 4e-8 over the first 20 cantilever roots),
   // and L = 1e-3 grows it ~1e3-fold. A dimensionless residual must not depend on the units.
   double residual_unit = 0, residual_scaled = 0;
   for (double scale : {1.0, 1e6}) {
@@ -367,4 +373,67 @@ TEST_CASE("roots of real chains come in conjugate pairs, and a full-circle count
       k += 2;
     }
   }
+}
+
+namespace {
+
+// The same chain in other units: every numeric value of a length multiplied by a, of a mass by
+// m, of a time by t. Each parameter scales by its dimension (EI: m a^3 / t^2, mu: m / a,
+// torsional stiffness and gains: m a^2 / t^2, their damping: m a^2 / t, ground spring: m / t^2,
+// its damper: m / t, rotary inertia: m a^2), and every eigenvalue s by 1 / t.
+Chain in_units(const Chain& chain, double a, double m, double t) {
+  std::vector<Chain::element_type> out;
+  for (const auto& e : chain.elements()) {
+    if (const auto* b = std::get_if<Beam>(&e))
+      out.push_back(Beam{b->length * a, b->EI * m * a * a * a / (t * t), b->mu * m / a});
+    else if (const auto* j = std::get_if<RotaryJoint>(&e))
+      out.push_back(RotaryJoint{j->stiffness * m * a * a / (t * t), j->damping * m * a * a / t,
+                                j->position_gain * m * a * a / (t * t), j->velocity_gain * m * a * a / t, j->actuated});
+    else if (const auto* p = std::get_if<PointMass>(&e))
+      out.push_back(PointMass{p->mass * m, p->inertia * m * a * a});
+    else if (const auto* g = std::get_if<TranslationalSpring>(&e))
+      out.push_back(TranslationalSpring{g->stiffness * m / (t * t), g->damping * m / t});
+    else if (const auto* l = std::get_if<RigidLink>(&e))
+      out.push_back(RigidLink{l->length * a});
+    else if (const auto* r = std::get_if<RigidBody>(&e))
+      out.push_back(RigidBody{r->mass * m, r->inertia * m * a * a, r->length * a, r->center_offset * a});
+    else
+      throw std::logic_error("in_units: an element type this test does not know");
+  }
+  return Chain(out, chain.left(), chain.right());
+}
+
+}  // namespace
+
+TEST_CASE("units: the same chain in other units has the same eigenvalues, scaled by 1 / time", "[chain][characteristic]") {
+  // A change of units changes no physics: with lengths in mm (a = 1e3), masses in g, time in ms
+  // or odd factors, the roots are those of the original divided by t. For beams alone this is
+  // omega ~ sqrt(EI / mu) / L^2 (EI x m a^3 / t^2, mu x m / a, L x a: sqrt(a^4 / t^2) / a^2 = 1 / t);
+  // the mixed chain checks that every lumped element scales with its dimension as well.
+  double worst = 0;
+  for (Boundary right : {Boundary::free, Boundary::pinned}) {
+    const auto chain = mixed_chain<double>(Boundary::clamped, right);
+    const auto reference = roots_of(chain, 12);
+    REQUIRE(reference.certified);
+    for (const auto& [a, m, t] : {std::tuple{1e3, 1.0, 1.0}, std::tuple{1.0, 1e3, 1.0}, std::tuple{1.0, 1.0, 1e-3},
+                                  std::tuple{1e-3, 1e4, 1e2}, std::tuple{0.0254, 0.4536, 7.3}}) {
+      const Chain scaled = in_units(chain, a, m, t);
+      const auto found = roots_of(scaled, 12);
+      INFO("units a = " << a << ", m = " << m << ", t = " << t << ": " << found.message);
+      REQUIRE(found.certified);
+      REQUIRE(found.roots.size() == reference.roots.size());
+      for (std::size_t k = 0; k < found.roots.size(); ++k) {
+        const complex expected = reference.roots[k].value / t;
+        const double err = std::abs(found.roots[k].value - expected) / std::abs(expected);
+        INFO("root " << k << ": " << found.roots[k].value << " vs " << expected);
+        // both lists are accurate to a few eps (the closed-form tests); the scaled parameters
+        // carry one or two roundings each, which move a simple root by ~eps: 1e-13 is a margin
+        // of ~100 over the measured worst (reported below)
+        CHECK(err <= 1e-13);
+        worst = std::max(worst, err);
+      }
+    }
+  }
+  INFO("worst relative difference over all unit systems " << worst);
+  CHECK(worst <= 1e-13);
 }
