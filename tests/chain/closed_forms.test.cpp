@@ -20,10 +20,16 @@ namespace fe = flexarm_test::frequency_equation;
 
 namespace {
 
-// The acceptance bound for closed-form roots. The compound formulation does far better
-// (measured <= 5e-16: the rounding of s itself); 1e-10 is the contract, leaving room for
-// Muller's stopping rule (relative step 1e-13) and for harder chains than these.
-constexpr double kClosedFormTolerance = 1e-10;
+// The bound for closed-form roots, from the conditioning of a root of D. characteristic.test.cpp
+// shows D(s) of a beam carries a relative error ~c |beta| eps (c a few: beta is one rounding
+// from s, and D ~ cosh(beta) cos(beta) has relative condition ~|beta| in beta). Near a simple
+// root the slope is |s dD/ds| = |beta / 2| |dD/dbeta| ~ |beta| / 2 times the size of D's
+// terms, so the root moves by |ds / s| ~ c |beta| eps / (|beta| / 2) = 2 c eps: independent of
+// the mode number, a few eps (measured <= 5e-16, the rounding of s itself). Muller's last step
+// is below 1e-13 |s| and, superlinear, leaves an error far below it. 1e-13 = 450 eps: a margin
+// of ~100 over what is reached, and a loss of three digits fails (the former 1e-10 let five
+// go). The long-double references are exact to ~1e-18.
+constexpr double kClosedFormTolerance = 1e-13;
 
 // Compares roots with the reference list; rigid-body modes (expected exactly 0) must come out
 // as exact zeros (the search divides them out and reports s = 0 itself) or within 1e-12 of

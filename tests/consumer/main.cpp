@@ -13,5 +13,7 @@ int main() {
   const double omega = std::abs(roots.roots.at(0).value);
   const double expected = 1.8751040687119611 * 1.8751040687119611;  // (beta L)^2 sqrt(EI/mu)/L^2
   std::printf("first eigenvalue %.12f (expected %.12f)\n", omega, expected);
-  return std::abs(omega - expected) <= 1e-10 * expected ? 0 : 1;
+  // 1e-13: the closed-form bound of the suite (a simple root is accurate to a few eps, from the
+  // conditioning of D; tests/chain/closed_forms.test.cpp), a margin of ~100 over what is reached
+  return std::abs(omega - expected) <= 1e-13 * expected ? 0 : 1;
 }

@@ -20,7 +20,7 @@ long double cantilever_beta(int n) {
 }
 }  // namespace
 
-TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e-10", "[roots][search]") {
+TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e-13", "[roots][search]") {
   const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
   RootSearchOptions<double> options;
   options.count = 200;  // 100 conjugate pairs
@@ -31,10 +31,14 @@ TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e
   for (int n = 1; n <= 100; ++n) {
     const auto& r = roots.roots[static_cast<std::size_t>(2 * n - 1)].value;  // the +i member
     const double expected = static_cast<double>(cantilever_beta(n) * cantilever_beta(n));
-    CHECK(std::abs(r.real()) <= 1e-10 * expected);
+    // undamped: D is real on the imaginary axis up to rounding, so Re s is ~eps |s|
+    CHECK(std::abs(r.real()) <= 1e-13 * expected);
     worst = std::max(worst, std::abs(r.imag() - expected) / expected);
   }
   INFO("worst relative error " << worst);
-  // 1e-10: the issue's goal; the compound formulation reaches ~1e-14 (rounding of beta^2 ~ 1e5)
-  CHECK(worst <= 1e-10);
+  // The error of a simple root is ~2 c eps whatever the mode (closed_forms.test.cpp derives it
+  // from D's relative error c |beta| eps over its relative slope |beta| / 2): a few eps, not
+  // growing with n up to beta = 314. 1e-13: a margin of ~100 over the measured worst, where
+  // the former 1e-10 let five digits go.
+  CHECK(worst <= 1e-13);
 }

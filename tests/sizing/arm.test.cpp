@@ -90,9 +90,11 @@ TEST_CASE("rigid drive: the cantilever with a tip mass, against the closed form"
       REQUIRE(f.certified);
       const double expected = tip_mass_omega(a.link_beam(R), payload);
       INFO("payload " << payload << " R " << R << ": " << f.value << " vs " << expected);
-      // 1e-10: the root search's accuracy goal; the closed form is solved in long double
-      CHECK(std::abs(f.value - expected) <= 1e-10 * expected);
-      CHECK(std::abs(f.root.real()) <= 1e-10 * expected);  // undamped
+      // 1e-13: a simple root is accurate to ~2 c eps (closed_forms.test.cpp derives it from the
+      // conditioning of D), the closed form is bisected in long double, and the beam's EI and mu
+      // are the same doubles on both sides; a margin of ~100 over what is reached
+      CHECK(std::abs(f.value - expected) <= 1e-13 * expected);
+      CHECK(std::abs(f.root.real()) <= 1e-13 * expected);  // undamped: Re s is rounding
     }
   }
 }
