@@ -2,6 +2,8 @@
 // Muller's iteration on functions with known roots, its stopping rules one by one, and its
 // behaviour on non-finite values.
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -40,6 +42,25 @@ TEST_CASE("muller converges to each simple root of a polynomial", "[roots][mulle
     // a simple, well-separated root of a product of five factors: a few eps
     CHECK(std::abs(m.root - r) <= 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(r)));
     CHECK(m.iterations <= 12);  // superlinear (order 1.84) from 1e-1 to 1e-16 takes ~6 steps
+  }
+}
+
+TEST_CASE("muller is exact on a quadratic: one step lands on a root", "[roots][muller]") {
+  // The parabola through three points of a quadratic is the quadratic itself, so the first
+  // step goes to one of its roots up to rounding; the second iteration then finds f = 0 or a
+  // step of a few eps |s| (below the 1e-13 rule) and stops. Exactly 2 iterations from any three
+  // distinct seeds: a wasted or wrong update anywhere in the iteration shows as a third.
+  const Polynomial p{{complex(1.5, -0.25), complex(-2, 3)}};
+  const std::vector<std::array<complex, 3>> seeds{{complex(0.3, 0.1), complex(-0.4, 0.2), complex(0.1, -0.5)},
+                                                  {complex(5, 5), complex(4, 6), complex(6, 4.5)},
+                                                  {complex(1.4, -0.2), complex(1.6, -0.3), complex(1.5, -0.1)}};
+  for (const auto& x : seeds) {
+    const auto m = muller<double>(p, x[0], x[1], x[2]);
+    INFO("seeds " << x[0] << ", " << x[1] << ", " << x[2] << ": " << m.root << " after " << m.iterations << " iterations");
+    REQUIRE(m.status == Status::converged);
+    const double err = std::min(std::abs(m.root - p.roots[0]) / std::abs(p.roots[0]), std::abs(m.root - p.roots[1]) / std::abs(p.roots[1]));
+    CHECK(err <= 8 * std::numeric_limits<double>::epsilon());  // a few roundings of the one step
+    CHECK(m.iterations == 2);
   }
 }
 
