@@ -4,6 +4,9 @@ shapes as numpy arrays, the modal model and its real form, python-control intero
 from __future__ import annotations
 
 import json
+import threading
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -82,12 +85,19 @@ def test_eigenvalues_are_certified_and_conjugate() -> None:
     assert roots.counted_in_disc == roots.found_in_disc == len(roots) >= 8
     values = roots.values()
     np.testing.assert_array_equal(np.sort_complex(values), np.sort_complex(values.conj()))
-    assert all(r.residual < 1e-8 for r in roots.roots)  # |D| relative to its largest minor
+    # |D| relative to its largest minor: at a rounded root its floor is ~0.4 b^2 eps, b^2 the
+    # beams' |s| L^2 sqrt(mu / EI) (tests/chain/characteristic.test.cpp); the C++ bound
+    # 16 b^2 eps with b^2 <= |s| here (L = 0.5) is what a correct root must meet
+    eps = np.finfo(float).eps
+    for r in roots.roots:
+        assert r.residual <= 16 * max(abs(r.value), 1.0) * eps, (r.value, r.residual)
     # the residual is the characteristic function's relative size there
     assert fa.characteristic(chain, values[2]).relative == roots.roots[2].residual
     # locking the joint gives the clamped-actuator frequency of the paper, 3.52 rad/s
     locked = fa.find_eigenvalues(chain.with_joints_locked(), count=2).values()
-    assert abs(locked[0]) == pytest.approx(3.516, abs=1e-3)  # 1.8751^2 for L = EI = mu = 1
+    # the cantilever of length 1 (L = EI = mu = 1): omega = (beta L)^2 with beta L = 1.8751040687119611
+    # (1 + cos b cosh b = 0); 1e-13: the closed-form bound of tests/chain/closed_forms.test.cpp
+    assert abs(locked[0]) == pytest.approx(1.8751040687119611**2, rel=1e-13)
     # options and count together: count wins
     assert len(fa.find_eigenvalues(chain, fa.RootSearchOptions(count=8), count=2)) == 2
 
@@ -105,17 +115,21 @@ def test_mode_shapes_are_numpy_arrays_along_the_arm() -> None:
     assert shape.z[0] == 0.0 and shape.z[-1] == 1.0
     # normalised: the largest |w| at the element ends is 1, real and positive
     ends = np.abs(shape.w[[0, 10, 11, 21]])
-    assert ends.max() == pytest.approx(1.0, rel=1e-12)
-    assert shape.residual < 1e-10
+    assert ends.max() == pytest.approx(1.0, rel=1e-15)  # a division by itself: exact to rounding
+    # the null-vector residual of the chain's equations: rounding of |A| |x| (measured 2.7e-18;
+    # the C++ mode_shape tests hold 1e-14)
+    assert shape.residual < 1e-14
     assert shape.joint_angles.shape == (3,)
     assert shape.joint_angles[0] == 0 and shape.joint_angles[1] != 0
     # w is continuous across the joint; the slope jumps by the joint angle
-    assert shape.w[10] == pytest.approx(shape.w[11], abs=1e-12)
-    assert shape.psi[11] - shape.psi[10] == pytest.approx(shape.joint_angles[1], rel=1e-9)
+    # (the states are O(1) after normalisation: a few roundings, measured 4e-16 and 3e-16 relative)
+    assert shape.w[10] == pytest.approx(shape.w[11], abs=4e-15)
+    assert shape.psi[11] - shape.psi[10] == pytest.approx(shape.joint_angles[1], rel=1e-14)
     # the sensors see the mode: angle theta and rate lambda * theta
     c = fa.mode_outputs(chain, lam, sensors)
-    assert c[0] == pytest.approx(shape.joint_angles[1], rel=1e-9)
-    assert c[1] == pytest.approx(lam * shape.joint_angles[1], rel=1e-9)
+    # (the same normalised mode: equal to rounding, one product for the rate; measured exact)
+    assert c[0] == pytest.approx(shape.joint_angles[1], rel=1e-15)
+    assert c[1] == pytest.approx(lam * shape.joint_angles[1], rel=1e-15)
     assert shape.samples[5].state.shape == (4,)
 
 
@@ -131,7 +145,11 @@ def test_modal_model_and_its_real_form() -> None:
     assert real.A.dtype == np.float64
     s = np.array([0.3j, 2.0 + 1j, 20j])
     g_real = np.array([real.C @ np.linalg.solve(sk * np.eye(4) - real.A, real.B) for sk in s])
-    np.testing.assert_allclose(g_real, model.transfer_function(s), rtol=1e-9)  # a change of basis: rounding
+    # A change of basis: equal to rounding, but rounding of the modal terms, not of G. The soft
+    # mode's terms are up to 150x |G| here and cancel (measured 1.1e-11 elementwise at s = 20j);
+    # the C++ test's 1e-12 is at one s of a damped arm without that cancellation. 1e-10: a
+    # margin of 10 over what is reached (the former 1e-9 allowed 100).
+    np.testing.assert_allclose(g_real, model.transfer_function(s), rtol=1e-10)
     # a model made in Python
     mine = fa.ModalModel([-1 + 2j, -1 - 2j], [[1], [1]], [[1j, -1j]])
     np.testing.assert_allclose(mine.to_real_form().A, [[-1, 2], [-2, -1]])
@@ -152,6 +170,8 @@ def test_statespace_via_python_control() -> None:
 
 
 def test_gil_free_functions_give_identical_results_in_threads() -> None:
+    """Two designs run concurrently (which the GIL release allows) give the same gains: no
+    shared mutable state between runs. Whether the GIL is released is tested below."""
     from concurrent.futures import ThreadPoolExecutor
 
     spec = fa.load_spec(spec_path("case1_stiff"))
@@ -160,6 +180,97 @@ def test_gil_free_functions_give_identical_results_in_threads() -> None:
         results = list(pool.map(lambda f: f(), runs))
     assert results[0].position_gain == results[1].position_gain
     assert results[0].velocity_gain == results[1].velocity_gain
+
+
+def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
+    """How often a second Python thread runs while `call` runs in this one, and how long the
+    call takes. The counter yields the GIL on every tick (time.sleep(0)), so it runs freely
+    (thousands of ticks in 10 ms) when `call` releases the GIL and not at all when it holds it:
+    a function that holds the GIL blocks every other thread until it returns."""
+    ticks = 0
+    running = True
+
+    def count() -> None:
+        nonlocal ticks
+        while running:
+            ticks += 1
+            time.sleep(0)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        time.sleep(0.01)
+        before = ticks
+        start = time.perf_counter()
+        call()
+        elapsed = time.perf_counter() - start
+        during = ticks - before
+    finally:
+        running = False
+        t.join()
+    return during, elapsed
+
+
+def gil_calls() -> dict[str, Callable[[], object]]:
+    """One call of every binding that releases the GIL, each sized to last 25..150 ms (measured
+    on 2 shared cores), so that a released GIL shows as thousands of ticks."""
+    chain, _, _ = fig_4_1()
+    beam = fa.Chain([fa.Beam(1.0, 1.0, 1.0)], "clamped", "free")
+    lam = fa.find_eigenvalues(chain, count=4).values()[3]
+    rng = np.random.default_rng(7)
+    n, m = 16, 2  # KNV on 16 states: ~85 ms
+    a, b = rng.standard_normal((n, n)), rng.standard_normal((n, m))
+    poles = np.concatenate([[complex(-1 - 0.05 * k, 1 + 0.1 * k), complex(-1 - 0.05 * k, -1 - 0.1 * k)] for k in range(n // 2)])
+    spec = fa.load_spec(spec_path("case3_floppy"))
+    design_spec = spec.design
+    design_spec.check_modes = 300  # the loop itself takes ~1 ms; the higher-mode check ~70 ms
+    sizing = fa.SizingProblem(fa.Arm(1.4, 10.0, fa.material_by_name("steel")), servo_bandwidth=2 * np.pi * 10.0)
+    return {
+        "design": lambda: fa.design(spec.chain, spec.sensors, spec.actuators, design_spec),
+        "find_eigenvalues": lambda: fa.find_eigenvalues(beam, count=1200),
+        "place_poles": lambda: fa.place_poles(a, b, poles),
+        "mode_shape": lambda: fa.mode_shape(chain, lam, points_per_beam=40_000),
+        "sizing_sweep": lambda: fa.sizing_sweep(sizing, [0.6, 0.8, 1.0, 1.2, 1.4], [1.0, 2.0, 5.0, 10.0, 20.0]),
+    }
+
+
+@pytest.mark.parametrize("name", ["design", "find_eigenvalues", "place_poles", "mode_shape", "sizing_sweep"])
+def test_long_calls_release_the_gil(name: str) -> None:
+    during, elapsed = ticks_during(gil_calls()[name])
+    # With the GIL held the counting thread cannot run at all during the call (a tick or two
+    # at its edges); released, it runs thousands of times in 20 ms. 20 ticks separate the two
+    # by orders of magnitude either way; the call must last long enough to tell.
+    assert elapsed > 0.02, f"{name} took only {elapsed:.4f} s: too short to tell"
+    assert during > 20, f"{during} ticks in {elapsed:.3f} s: {name} held the GIL"
+
+
+def test_an_exception_inside_a_gil_free_call_arrives_intact() -> None:
+    """C++ throws while the GIL is released: the exception must come back as the documented
+    ValueError with its message, from any thread, and leave the interpreter usable."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    chain, _, _ = fig_4_1()
+
+    def bad_count() -> str:
+        with pytest.raises(ValueError, match=r"^count: must be at least 1$") as error:
+            fa.find_eigenvalues(chain, count=0)
+        return str(error.value)
+
+    def bad_shape() -> str:
+        with pytest.raises(ValueError, match=r"^points_per_beam: must be at least 2$") as error:
+            fa.mode_shape(chain, 0.0049j, 1)
+        return str(error.value)
+
+    def bad_poles() -> str:
+        with pytest.raises(ValueError, match=r"^poles: ") as error:
+            fa.place_poles(np.eye(3), np.ones((3, 1)), [-1.0, -2.0])
+        return str(error.value)
+
+    with ThreadPoolExecutor(4) as pool:
+        messages = list(pool.map(lambda f: f(), [bad_count, bad_shape, bad_poles] * 8))
+    assert len(messages) == 24
+    # and the same calls still work afterwards
+    assert fa.find_eigenvalues(chain, count=2).certified
 
 
 def test_design_callback_sees_every_iteration() -> None:
@@ -181,4 +292,8 @@ def test_reprs_and_strings() -> None:
     assert fa.Beam(1, 2, 3) != fa.PointMass(1)
     assert "certified=True" in repr(fa.find_eigenvalues(chain, count=2))
     assert fa.damping_ratio(-1 + 1j) == pytest.approx(2**-0.5, rel=1e-15)  # one division
-    assert fa.natural_frequency(3 + 4j) == 5.0
+    # omega and zeta come back from the poles of s^2 + 2 zeta omega s + omega^2 (quadratic formula)
+    omega, zeta = 7.5, 0.3
+    pole = complex(-zeta * omega, omega * np.sqrt(1 - zeta**2))
+    assert fa.natural_frequency(pole) == pytest.approx(omega, rel=4e-15)
+    assert fa.damping_ratio(pole.conjugate()) == pytest.approx(zeta, rel=1e-14)

@@ -126,3 +126,35 @@ def test_bad_shapes_raise_value_error() -> None:
         fa.place_poles(a, np.ones((3, 1)), [-1, -2])
     with pytest.raises(ValueError, match="A, B"):
         fa.place_poles(a, np.ones((2, 1)), [-1, -2, -3])
+
+
+@pytest.mark.parametrize(
+    ("a", "b"),
+    [
+        ([["x", "y"], ["z", "w"]], [[1.0], [0.0]]),  # strings
+        (np.eye(2), [[object()], [1.0]]),  # arbitrary objects
+        (np.zeros((2, 2, 2)), np.ones((2, 1))),  # a 3-D "matrix"
+    ],
+    ids=["strings", "objects", "3-D"],
+)
+def test_non_numeric_or_non_matrix_arrays_raise_type_error(a: object, b: object) -> None:
+    """What cannot be read as a complex matrix never reaches the C++: pybind11 rejects it with a
+    TypeError naming the signature, rather than a crash or a silently converted value."""
+    with pytest.raises(TypeError):
+        fa.place_poles(a, b, [-1.0, -2.0])
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "poles", "field"),
+    [
+        (np.ones((3, 2)), np.ones((3, 1)), [-1, -2, -3], "A, B"),  # A not square
+        (np.eye(3), np.ones((4, 1)), [-1, -2, -3], "A, B"),  # B with the wrong number of rows
+        (np.eye(3), np.ones((3, 4)), [-1, -2, -3], "B"),  # more inputs than states
+        (np.eye(3), np.ones((3, 0)), [-1, -2, -3], "B"),  # no input at all
+        (np.eye(3), np.ones((3, 1)), [-1, -2, -3, -4], "poles"),  # one pole too many
+    ],
+    ids=["A-not-square", "B-rows", "B-too-wide", "B-empty", "poles-count"],
+)
+def test_wrongly_shaped_arrays_raise_value_error_naming_the_field(a: np.ndarray, b: np.ndarray, poles: list, field: str) -> None:
+    with pytest.raises(ValueError, match=rf"^{field}: "):
+        fa.place_poles(a, b, poles)

@@ -79,8 +79,11 @@ def test_result_is_complete(case: str) -> None:
     assert result.higher_modes_found == result.higher_modes_counted >= spec.design.check_modes
     assert len(result.higher_modes) == spec.design.check_modes
     assert sum(m.placed for m in result.higher_modes) == spec.design.model_order
+    # every reported higher mode is an eigenvalue of the closed loop: the dimensionless residual
+    # of its characteristic function there is at the rounding floor (~16 b^2 eps <= 1e-13 for
+    # these |s|, tests/chain/characteristic.test.cpp), against >= 1e-3 half a mode spacing away
     for m in result.higher_modes:
-        assert m.natural_frequency == pytest.approx(abs(m.eigenvalue), rel=1e-15)  # |s|, one rounding
+        assert fa.characteristic(result.closed_loop, m.eigenvalue).relative <= 1e-10, m
 
 
 def test_uncontrolled_arm_matches_iteration_zero() -> None:

@@ -104,13 +104,26 @@ def test_modal_model_matches_exact_near_its_poles() -> None:
     chain, sensors, actuators = exact_model()
     roots = fa.find_eigenvalues(chain, count=4).values()
     model = fa.build_modal_model(chain, sensors, actuators, roots)
-    assert model.fit_residual < 1e-2
-    # close to the first pole the first mode dominates: the 4-mode model is exact there to
-    # within the (small) residual-mode contribution
-    s = roots[1] + 1e-3 * abs(roots[1]) * np.exp(0.3j)
-    exact = fa.transfer_function(chain, sensors, actuators, s)
-    modal = model.transfer_function(s)
-    assert abs(modal[0, 0] - exact[0, 0]) <= 1e-2 * abs(exact[0, 0])
+    # Near a pole lambda_1, G = r_1 / (s - lambda_1) + R(s), R analytic there (the conjugate and
+    # the higher modes). The 4-root model has the pole exactly and its residue up to the fit's
+    # error e0; it misses part of R. So at s = lambda_1 + delta |lambda_1| e^(0.3i) the relative
+    # error is d(delta) = e0 + c delta + O(delta^2): linear in delta, with e0 the error of the
+    # fitted residue. Two distances separate the two (measured |e0| = 4.7e-9, |c| = 8.4e-4).
+    def relative_error(delta: float) -> complex:
+        s = roots[1] + delta * abs(roots[1]) * np.exp(0.3j)
+        exact = fa.transfer_function(chain, sensors, actuators, s)[0, 0]
+        return complex((model.transfer_function(s)[0, 0] - exact) / exact)
+
+    d1, d2 = relative_error(1e-3), relative_error(1e-2)
+    e0 = (10 * d1 - d2) / 9  # the delta^2 term leaves ~c2 delta1 delta2 ~ 1e-9 in it
+    c = (d2 - d1) / 9e-3
+    # the residue is fitted far better than the fit's overall residual (1.3e-6, which is the
+    # truncated R at the sample points, a fraction 1e-3 = FitOptions.offset away from the
+    # poles: |c| offset = 8.4e-7); a wrong residue (e.g. B off by 1e-6) shows in e0 at once
+    assert abs(e0) <= 5e-8, (e0, c)
+    assert model.fit_residual <= 3 * abs(c) * fa.FitOptions().offset, (model.fit_residual, c)
+    # and the smooth part is small: the missing modes are >= 7 times farther away (|c| ~ 1e-3)
+    assert abs(c) <= 1e-2
     # the real form has the same transfer function
     real = model.to_real_form()
     w = 0.9 * abs(roots[0])
@@ -123,6 +136,21 @@ def test_at_an_eigenvalue_raises_naming_s() -> None:
     root = fa.find_eigenvalues(chain, count=2).values()[1]
     with pytest.raises(ValueError, match=r"^s: G\(s\) is evaluated at an eigenvalue"):
         fa.transfer_function(chain, sensors, actuators, [0.5j, root])
+
+
+@pytest.mark.parametrize("bad", [complex(np.nan, 0), complex(0, np.nan), complex(np.inf, 0), complex(0, -np.inf)])
+def test_non_finite_s_inside_an_array_raises_naming_s(bad: complex) -> None:
+    """A NaN or inf anywhere in an array of s raises ValueError naming s (a NaN must never
+    come back as a number of G), whatever the array's shape, and the finite points around it
+    are not what the error is about."""
+    chain, sensors, actuators = exact_model()
+    s = np.array([[0.5j, 1.0j], [2.0j, bad]])
+    with pytest.raises(ValueError, match=r"^s: ") as error:
+        fa.transfer_function(chain, sensors, actuators, s)
+    assert "nan" in str(error.value) or "inf" in str(error.value), str(error.value)
+    # the same array without the bad point evaluates, and every value is finite
+    s[1, 1] = 3.0j
+    assert np.all(np.isfinite(fa.transfer_function(chain, sensors, actuators, s)))
 
 
 def test_bad_ports_raise_value_error_naming_the_field() -> None:
