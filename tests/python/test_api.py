@@ -212,8 +212,8 @@ def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
 
 
 def gil_calls() -> dict[str, Callable[[], object]]:
-    """One call of every binding that releases the GIL, each sized to last 25..150 ms (measured
-    on 2 shared cores), so that a released GIL shows as thousands of ticks."""
+    """One call of every binding that releases the GIL, each sized to last ~50..250 ms (measured
+    on 2 shared cores), so that a released GIL shows as hundreds of ticks (~10 per ms)."""
     chain, _, _ = fig_4_1()
     beam = fa.Chain([fa.Beam(1.0, 1.0, 1.0)], "clamped", "free")
     lam = fa.find_eigenvalues(chain, count=4).values()[3]
@@ -223,11 +223,11 @@ def gil_calls() -> dict[str, Callable[[], object]]:
     poles = np.concatenate([[complex(-1 - 0.05 * k, 1 + 0.1 * k), complex(-1 - 0.05 * k, -1 - 0.1 * k)] for k in range(n // 2)])
     spec = fa.load_spec(spec_path("case3_floppy"))
     design_spec = spec.design
-    design_spec.check_modes = 300  # the loop itself takes ~1 ms; the higher-mode check ~70 ms
+    design_spec.check_modes = 600  # the loop itself takes ~1 ms; the higher-mode check ~100 ms
     sizing = fa.SizingProblem(fa.Arm(1.4, 10.0, fa.material_by_name("steel")), servo_bandwidth=2 * np.pi * 10.0)
     return {
         "design": lambda: fa.design(spec.chain, spec.sensors, spec.actuators, design_spec),
-        "find_eigenvalues": lambda: fa.find_eigenvalues(beam, count=1200),
+        "find_eigenvalues": lambda: fa.find_eigenvalues(beam, count=3000),
         "place_poles": lambda: fa.place_poles(a, b, poles),
         "mode_shape": lambda: fa.mode_shape(chain, lam, points_per_beam=40_000),
         "sizing_sweep": lambda: fa.sizing_sweep(sizing, [0.6, 0.8, 1.0, 1.2, 1.4], [1.0, 2.0, 5.0, 10.0, 20.0]),
@@ -238,9 +238,10 @@ def gil_calls() -> dict[str, Callable[[], object]]:
 def test_long_calls_release_the_gil(name: str) -> None:
     during, elapsed = ticks_during(gil_calls()[name])
     # With the GIL held the counting thread cannot run at all during the call (a tick or two
-    # at its edges); released, it runs thousands of times in 20 ms. 20 ticks separate the two
-    # by orders of magnitude either way; the call must last long enough to tell.
-    assert elapsed > 0.02, f"{name} took only {elapsed:.4f} s: too short to tell"
+    # at its edges); released, it runs ~10 times per ms even on a loaded machine (measured 200
+    # to 1700 ticks in these calls). 20 ticks separate the two by an order of magnitude either
+    # way; the call must last long enough (10 ms: ~100 ticks) to tell.
+    assert elapsed > 0.01, f"{name} took only {elapsed:.4f} s: too short to tell"
     assert during > 20, f"{during} ticks in {elapsed:.3f} s: {name} held the GIL"
 
 

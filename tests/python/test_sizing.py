@@ -147,7 +147,15 @@ def test_headline_example() -> None:
     assert r.angle_strength == pytest.approx(math.pi, rel=1e-15)
     # the penalty itself is the identity theta/T^2 = M / 4J with the strength design's torque
     assert r.theta_over_T2_stiffness == pytest.approx(r.torque / (4 * r.stiffness.joint_inertia), rel=1e-14)
-    assert r.speed_ratio == pytest.approx(r.theta_over_T2_stiffness / r.theta_over_T2_strength, rel=1e-14)
+    # and the ratio is that of the two arms' elbow inertias, by hand from the two radii (a tube
+    # of rho pi (1 - q^2) R^2 per length, the payload at L): the same torque accelerates each
+    radii = r.strength.radius, r.stiffness.radius
+    L, m, q = 1.4, 10.0, 0.9
+
+    def inertia(R: float) -> float:
+        return STEEL.density * math.pi * (1 - q**2) * R**2 * L**3 / 3 + m * L**2
+
+    assert r.speed_ratio == pytest.approx(inertia(radii[0]) / inertia(radii[1]), rel=1e-14)  # a few roundings
     assert 1.2 < r.angle_stiffness < 2.1
 
 

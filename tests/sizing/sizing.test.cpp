@@ -127,9 +127,8 @@ TEST_CASE("speed penalty: the same torque on the stiffness-limited arm", "[sizin
   // gives 1.79 rad (docs/sizing.md): a band around the paper's figure, not a fit to it
   CHECK(r.angle_stiffness > 1.2);
   CHECK(r.angle_stiffness < 2.0);
-  // a pinned regression of this model's headline number (1e-6: far above the ~1e-12 noise of
-  // the optimum, far below any change of the model)
-  CHECK(r.angle_stiffness == Approx(1.788291).epsilon(1e-6));
+  // the headline number itself (1.788291) is checked against independent derivations of both
+  // radii in sizing_spec.test.cpp ("the headline example of the steel spec"), not pinned here
 }
 
 TEST_CASE("a weakly weighted shoulder moves R_stiffness towards the rigid-drive limit", "[sizing][stiffness]") {
