@@ -3,7 +3,10 @@
 /// \brief flexarm_bench: the cost of the characteristic function and of the eigenvalue search,
 /// stable compound formulation (sec. 3.2) against the plain 4x4 product; of the exact transfer
 /// function G(s) over 10 000 points and of one design run (the C++ side of pyflexarm's
-/// bindings/python/benchmark.py, which reads these figures by name).
+/// bindings/python/benchmark.py, which reads these figures by name); and of pole placement
+/// (issue 11): 40 modal states with one and two inputs, the paper's 2-state case, and the plain
+/// Ackermann formula on the same 40 states, each with its achieved error (eig(A - B K) against
+/// the request, relative, by an eigen-solve here).
 ///
 /// Prints one figure per line, `name: value unit`, each the median over repeated samples (the
 /// repeat count is chosen so that a figure takes about 0.3 s; --quick: about 0.03 s, for CI
@@ -15,10 +18,12 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "flexarm/chain/characteristic.hpp"
+#include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_loop.hpp"
 #include "flexarm/io/spec.hpp"
 #include "flexarm/response/transfer_function.hpp"
@@ -118,6 +123,59 @@ int agreeing_roots(const flexarm::RootSet<double>& found, const flexarm::RootSet
     if (best <= tolerance) ++n;
   }
   return n;
+}
+
+/// Worst relative distance between eig(A - B K) and the requested poles (both ways, so a missed
+/// pole counts), each relative to max(|p|, 1e-3 max |p|): an eigen-solve independent of the
+/// placement's own error field.
+double placement_error(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, const Eigen::MatrixXcd& k,
+                       const std::vector<complex>& poles) {
+  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(a - b * k, false);
+  double largest = 0;
+  for (const auto& p : poles) largest = std::max(largest, std::abs(p));
+  const double floor = 1e-3 * largest;
+  double worst = 0;
+  for (const auto& p : poles) {
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) best = std::min(best, std::abs(es.eigenvalues()(i) - p));
+    worst = std::max(worst, best / std::max(std::abs(p), floor));
+  }
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& p : poles) best = std::min(best, std::abs(es.eigenvalues()(i) - p) / std::max(std::abs(p), floor));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+/// The clamped-free unit beam's mode shape k (0-based) at x in [0, 1], written without the
+/// cancellation of cosh - sinh at large beta: sigma = (cosh + cos) / (sinh + sin) at beta L, and
+/// cosh(bx) - sigma sinh(bx) = ((1 + sigma) e^{-bx} + (1 - sigma) e^{bx}) / 2.
+double cantilever_shape(double beta, double x) {
+  const double one_minus_sigma = (std::sin(beta) - std::cos(beta) - std::exp(-beta)) / (std::sinh(beta) + std::sin(beta));
+  const double sigma = 1 - one_minus_sigma;
+  const double bx = beta * x;
+  return 0.5 * ((1 + sigma) * std::exp(-bx) + one_minus_sigma * std::exp(bx)) - std::cos(bx) + sigma * std::sin(bx);
+}
+
+/// A modal model of `pairs` cantilever modes (|s| = (beta_k L)^2, damping 0.005, the issue's
+/// 10-state model extended), inputs: a tip force and (if m = 2) a mid-span force, complex modal
+/// coordinates (conjugate rows); targets: every pair moved to damping 0.1 at the same |s|.
+void cantilever_model(int pairs, int m, Eigen::MatrixXcd& a, Eigen::MatrixXcd& b, std::vector<complex>& poles) {
+  a = Eigen::MatrixXcd::Zero(2 * pairs, 2 * pairs);
+  b = Eigen::MatrixXcd(2 * pairs, m);
+  poles.clear();
+  const double bl[] = {1.87510407, 4.69409113, 7.85475744, 10.99554073, 14.13716839};
+  for (int k = 0; k < pairs; ++k) {
+    const double beta = k < 5 ? bl[k] : (k + 0.5) * M_PI;
+    const double w = beta * beta, z = 0.005, zt = 0.1;
+    const complex l(-z * w, w * std::sqrt(1 - z * z)), p(-zt * w, w * std::sqrt(1 - zt * zt));
+    a(2 * k, 2 * k) = l;
+    a(2 * k + 1, 2 * k + 1) = std::conj(l);
+    for (int j = 0; j < m; ++j) b(2 * k, j) = b(2 * k + 1, j) = cantilever_shape(beta, j == 0 ? 1.0 : 0.5);
+    poles.push_back(p);
+    poles.push_back(std::conj(p));
+  }
 }
 
 }  // namespace
@@ -286,6 +344,62 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       std::fprintf(stderr, "flexarm_bench: design_case2 skipped: %s\n", e.what());
     }
+  }
+
+  // ---- pole placement (issue 11): 40 modal states (20 cantilever pairs moved to damping 0.1)
+  // with one input (closed form, certified without an eigen-solve) and two (KNV), the paper's
+  // 2-state case, and Ackermann's formula on the 40 states; each with the achieved error by an
+  // eigen-solve here and whether the placement says `converged`
+  {
+    struct Case {
+      std::string name;
+      Eigen::MatrixXcd a, b;
+      std::vector<complex> poles;
+    };
+    std::vector<Case> cases(3);
+    cases[0].name = "placement_modal_40x1";
+    cantilever_model(20, 1, cases[0].a, cases[0].b, cases[0].poles);
+    cases[1].name = "placement_modal_40x2";
+    cantilever_model(20, 2, cases[1].a, cases[1].b, cases[1].poles);
+    // the paper's 2-state case: the Fig. 4-1 arm's open-loop dominant pair, B fitted for the
+    // joint torque (the first iteration of Table 4-2's flexible case), moved to -1.36 +- 1.36i
+    cases[2].name = "placement_paper_2x1";
+    {
+      const std::vector<Sensor> sensors{{SensorKind::joint_angle, 1, 0.0, "angle"}, {SensorKind::joint_rate, 1, 0.0, "rate"}};
+      const std::vector<Actuator> actuators{{ActuatorKind::joint_torque, 1, 0.0, "torque"}};
+      RootSearchOptions<double> options;
+      options.count = 4;
+      const auto roots = find_eigenvalues(fig41, options);
+      Eigen::VectorXcd lambda(2);
+      lambda << roots.roots.at(0).value, roots.roots.at(1).value;
+      const auto model = build_modal_model(fig41, sensors, actuators, lambda);
+      cases[2].a = model.A();
+      cases[2].b = model.B;
+      cases[2].poles = {{-1.36, 1.36}, {-1.36, -1.36}};
+    }
+    for (const auto& c : cases) {
+      PolePlacement<double> result;
+      const double us = 1e6 * median_seconds(settings, [&] {
+        result = place_poles<double>(c.a, c.b, c.poles);
+        do_not_optimize(result);
+      });
+      add(c.name, us, "us");
+      add(c.name + "_error", placement_error(c.a, c.b, result.K, c.poles), "relative");
+      add(c.name + "_own_error", result.pole_error, "relative");
+      add(c.name + "_converged", result.status == Status::converged ? 1 : 0, "bool");
+      add(c.name + "_sweeps", result.iterations, "sweeps");
+      add(c.name + "_condition", result.condition, "x");
+    }
+    const Case& c = cases[0];
+    PolePlacement<double> plain;
+    const double us = 1e6 * median_seconds(settings, [&] {
+      plain = ackermann<double>(c.a, Eigen::VectorXcd(c.b.col(0)), c.poles);
+      do_not_optimize(plain);
+    });
+    add("ackermann_modal_40x1", us, "us");
+    add("ackermann_modal_40x1_error", placement_error(c.a, c.b, plain.K, c.poles), "relative");
+    add("ackermann_modal_40x1_converged", plain.status == Status::converged ? 1 : 0, "bool");
+    add("ackermann_modal_40x1_controllability_condition", plain.condition, "x");
   }
 
   if (json) {

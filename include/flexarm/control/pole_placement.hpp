@@ -1,13 +1,21 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief State-feedback pole placement (sec. 4.2): Ackermann/Bass-Gura for one input,
-/// Kautsky-Nichols-Van Dooren (robust eigenvector assignment) for several.
+/// \brief State-feedback pole placement (sec. 4.2): closed-form modal gains or Hessenberg
+/// eigenvectors for one input, Kautsky-Nichols-Van Dooren robust assignment for several, and the
+/// achieved poles of every result checked against the request.
 #pragma once
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <limits>
+#include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "flexarm/errors.hpp"
@@ -20,50 +28,541 @@ namespace flexarm {
 template <class Scalar>
 struct PolePlacement {
   Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> K;
-  /// Single input: 2-norm condition number of the controllability matrix [b, Ab, ...]. Several
-  /// inputs: condition number of the closed-loop eigenvector matrix X (what KNV minimises).
-  Scalar condition = 0;
+  /// The largest eigenvalue condition number of the closed loop, max_j kappa_j with
+  /// kappa_j = |x_j| |y_j| / |y_j^H x_j| (x_j, y_j right and left eigenvectors of A - B K for
+  /// pole j): a perturbation E of A - B K (model error, rounding) moves pole j by about
+  /// kappa_j |E|_2. 1 for a normal closed loop; infinite for a defective one (a repeated pole
+  /// with fewer independent eigenvectors than its multiplicity, e.g. any repeated pole with one
+  /// input) or when the placement failed. (Until issue 11 this was the condition number of the
+  /// controllability matrix for one input; `ackermann` still reports that one.)
+  Scalar condition = std::numeric_limits<Scalar>::infinity();
   Status status = Status::failed;
-  int iterations = 0;
-  std::string warning;  ///< set when the result should not be trusted
+  int iterations = 0;   ///< KNV sweeps (several inputs); 1 for the direct methods
+  std::string warning;  ///< set when the result should not be trusted (and whenever status != converged)
+  /// The achieved closed-loop poles, achieved_poles[j] matched to the requested poles[j]
+  /// (empty when no gain was computed).
+  std::vector<Complex<Scalar>> achieved_poles;
+  /// Worst relative error of the achieved poles, max_j |achieved_j - p_j| / max(|p_j|, scale)
+  /// (scale: PolePlacementOptions::pole_scale). For a diagonal A with one input it is a bound
+  /// (Gerschgorin discs of the closed-loop characteristic polynomial, rounding included); else
+  /// it is measured by an eigen-solve of A - B K. Infinite when no gain was computed.
+  Scalar pole_error = std::numeric_limits<Scalar>::infinity();
+  /// Which method computed K: "modal closed form", "Hessenberg eigenvectors", "KNV",
+  /// "square B", "Ackermann".
+  std::string method;
 };
 
 template <class Scalar>
 struct PolePlacementOptions {
-  /// Above this condition number the gains are reported with a warning: Ackermann's formula is
-  /// known to lose accuracy (cond * eps ~ relative error of the placed poles) beyond order ~10.
+  /// Above this closed-loop condition number (PolePlacement::condition) the gains come with a
+  /// warning: the placed poles are sensitive to model errors.
   Scalar condition_warning = Scalar(1e8);
-  int max_sweeps = 100;            ///< KNV sweeps over the eigenvectors
-  Scalar sweep_tolerance = Scalar(1e-12);
+  int max_sweeps = 100;  ///< KNV sweeps over the eigenvectors (several inputs)
+  /// KNV stops when |det X| (unit eigenvector columns; KNV's measure of robustness) changes by
+  /// less than this, relative, over a sweep (scipy's place_poles uses 1e-3). The sweeps only
+  /// improve robustness: every sweep places the poles exactly.
+  Scalar sweep_tolerance = Scalar(1e-3);
+  /// The placement is `converged` only when every achieved pole is within pole_tolerance of its
+  /// request, relative to max(|p_j|, scale) (dimensionless; 1e-8 leaves 6 digits above double
+  /// rounding for well-conditioned placements).
+  Scalar pole_tolerance = Scalar(1e-8);
+  /// The floor `scale` of the relative pole error (1/time). 0: 1e-3 times the largest |p_j|
+  /// (and 1 when every requested pole is 0), so that a pole near 0 is judged against the size of
+  /// the spectrum instead of against itself.
+  Scalar pole_scale = Scalar(0);
 };
 
 namespace detail {
+
+template <class Scalar>
+using PlacementMatrix = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
+template <class Scalar>
+using PlacementVector = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>;
+
 template <class Scalar>
 Scalar condition_number(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a) {
   Eigen::JacobiSVD<Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>> svd(a);
   const auto& sv = svd.singularValues();
   return sv(sv.size() - 1) > Scalar(0) ? sv(0) / sv(sv.size() - 1) : std::numeric_limits<Scalar>::infinity();
 }
+
+template <class Derived>
+bool is_real_matrix(const Eigen::MatrixBase<Derived>& a) {
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (a(i, j).imag() != 0) return false;
+  return true;
+}
+
+template <class Scalar>
+bool is_diagonal_matrix(const PlacementMatrix<Scalar>& a) {
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (i != j && a(i, j) != Complex<Scalar>(0)) return false;
+  return true;
+}
+
+/// 1/z without the overflow-guarded library division (the arguments here are differences of
+/// poles, far from the range where |z|^2 over- or underflows).
+template <class Scalar>
+Complex<Scalar> reciprocal(const Complex<Scalar>& z) {
+  const Scalar d = z.real() * z.real() + z.imag() * z.imag();
+  return {z.real() / d, -z.imag() / d};
+}
+
+/// A product of many complex factors kept as mantissa * 2^exponent, so that the n-fold products
+/// of the closed-form gains neither over- nor underflow before the end.
+template <class Scalar>
+struct ScaledProduct {
+  Complex<Scalar> mantissa{1, 0};
+  int exponent = 0;
+  void multiply(const Complex<Scalar>& z) {
+    using std::abs;
+    mantissa *= z;
+    const Scalar size = abs(mantissa.real()) + abs(mantissa.imag());
+    if (size > Scalar(1e100) || (size < Scalar(1e-100) && size > Scalar(0))) {
+      int e = 0;
+      using std::frexp;
+      using std::ldexp;
+      frexp(size, &e);
+      mantissa = {ldexp(mantissa.real(), -e), ldexp(mantissa.imag(), -e)};
+      exponent += e;
+    }
+  }
+  Complex<Scalar> value() const {
+    using std::ldexp;
+    return {ldexp(mantissa.real(), exponent), ldexp(mantissa.imag(), exponent)};
+  }
+  /// this / other, formed from the mantissas so that neither product needs to be representable
+  Complex<Scalar> over(const ScaledProduct& other) const {
+    using std::ldexp;
+    const Complex<Scalar> q = mantissa / other.mantissa;
+    return {ldexp(q.real(), exponent - other.exponent), ldexp(q.imag(), exponent - other.exponent)};
+  }
+};
+
+/// The floor of the relative pole error: PolePlacementOptions::pole_scale.
+template <class Scalar>
+Scalar pole_error_scale(const std::vector<Complex<Scalar>>& poles, const PolePlacementOptions<Scalar>& options) {
+  using std::abs;
+  if (options.pole_scale > Scalar(0)) return options.pole_scale;
+  Scalar largest = 0;
+  for (const auto& p : poles) largest = std::max(largest, abs(p));
+  return largest > Scalar(0) ? Scalar(1e-3) * largest : Scalar(1);
+}
+
+/// Each requested pole's index in a one-to-one matching to `values`, chosen greedily by the
+/// smallest relative distance first (|value - p_j| / max(|p_j|, scale)). For separated poles
+/// this is the nearest-neighbour matching; in general its worst distance bounds the optimal
+/// (bottleneck) matching's from above, so an error computed from it is never too optimistic.
+template <class Scalar>
+std::vector<int> match_poles(const std::vector<Complex<Scalar>>& poles, const std::vector<Complex<Scalar>>& values,
+                             Scalar scale) {
+  using std::abs;
+  const int n = static_cast<int>(poles.size());
+  struct Pair {
+    Scalar distance;
+    int pole, value;
+  };
+  std::vector<Pair> pairs;
+  pairs.reserve(static_cast<std::size_t>(n) * values.size());
+  for (int j = 0; j < n; ++j) {
+    const Scalar d = std::max(abs(poles[static_cast<std::size_t>(j)]), scale);
+    for (int k = 0; k < static_cast<int>(values.size()); ++k)
+      pairs.push_back({abs(values[static_cast<std::size_t>(k)] - poles[static_cast<std::size_t>(j)]) / d, j, k});
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<int> match(static_cast<std::size_t>(n), -1);
+  std::vector<bool> used(values.size(), false);
+  int assigned = 0;
+  for (const auto& pair : pairs) {
+    if (assigned == n) break;
+    if (match[static_cast<std::size_t>(pair.pole)] >= 0 || used[static_cast<std::size_t>(pair.value)]) continue;
+    match[static_cast<std::size_t>(pair.pole)] = pair.value;
+    used[static_cast<std::size_t>(pair.value)] = true;
+    ++assigned;
+  }
+  return match;
+}
+
+/// A one-to-one pairing of the requested poles with `values` (each pole in turn takes the
+/// nearest value not yet taken), O(n^2): only used to order the factors of products, where any
+/// pairing is correct and a near one keeps the ratios near 1.
+template <class Scalar>
+std::vector<int> pair_nearest(const std::vector<Complex<Scalar>>& poles, const std::vector<Complex<Scalar>>& values) {
+  const std::size_t n = poles.size();
+  std::vector<int> pair(n, -1);
+  std::vector<bool> used(values.size(), false);
+  for (std::size_t j = 0; j < n; ++j) {
+    int best = -1;
+    Scalar best_distance = 0;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (used[k]) continue;
+      const Scalar d = std::norm(values[k] - poles[j]);
+      if (best < 0 || d < best_distance) {
+        best = static_cast<int>(k);
+        best_distance = d;
+      }
+    }
+    pair[j] = best;
+    used[static_cast<std::size_t>(best)] = true;
+  }
+  return pair;
+}
+
+/// partner[j]: the index of the conjugate of pole j (itself for a real pole), -1 when the
+/// conjugate is not among the poles.
+template <class Scalar>
+std::vector<int> conjugate_partners(const std::vector<Complex<Scalar>>& poles) {
+  using std::abs;
+  const int n = static_cast<int>(poles.size());
+  std::vector<int> partner(static_cast<std::size_t>(n), -1);
+  for (int j = 0; j < n; ++j) {
+    const auto& pj = poles[static_cast<std::size_t>(j)];
+    if (partner[static_cast<std::size_t>(j)] >= 0) continue;
+    if (pj.imag() == Scalar(0)) {
+      partner[static_cast<std::size_t>(j)] = j;
+      continue;
+    }
+    for (int k = j + 1; k < n; ++k)
+      if (partner[static_cast<std::size_t>(k)] < 0 &&
+          abs(poles[static_cast<std::size_t>(k)] - std::conj(pj)) <= Scalar(1e-12) * abs(pj)) {
+        partner[static_cast<std::size_t>(j)] = k;
+        partner[static_cast<std::size_t>(k)] = j;
+        break;
+      }
+  }
+  return partner;
+}
+
+template <class Scalar>
+bool conjugate_closed(const std::vector<int>& partner) {
+  return std::all_of(partner.begin(), partner.end(), [](int k) { return k >= 0; });
+}
+
+/// The achieved poles by an eigen-solve of A - B K, matched to the request.
+template <class Scalar>
+void achieved_by_eigen_solve(PolePlacement<Scalar>& out, const PlacementMatrix<Scalar>& a,
+                             const PlacementMatrix<Scalar>& b, const std::vector<Complex<Scalar>>& poles, Scalar scale) {
+  using std::abs;
+  Eigen::ComplexEigenSolver<PlacementMatrix<Scalar>> es(a - b * out.K, false);
+  out.achieved_poles.clear();
+  out.pole_error = std::numeric_limits<Scalar>::infinity();
+  if (es.info() != Eigen::Success) return;
+  std::vector<Complex<Scalar>> values(static_cast<std::size_t>(es.eigenvalues().size()));
+  for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) values[static_cast<std::size_t>(k)] = es.eigenvalues()(k);
+  const std::vector<int> match = match_poles(poles, values, scale);
+  out.pole_error = 0;
+  for (std::size_t j = 0; j < poles.size(); ++j) {
+    const auto& v = values[static_cast<std::size_t>(match[j])];
+    out.achieved_poles.push_back(v);
+    out.pole_error = std::max(out.pole_error, abs(v - poles[j]) / std::max(abs(poles[j]), scale));
+  }
+}
+
+/// det N, and bounds used for its rounding error, of a small m x m matrix N (m <= 4) by the
+/// Leibniz expansion: `permanent` = sum over permutations of prod |N_{k,s(k)}| (bounds the
+/// rounding of the expansion itself) and `cofactor_size`(i, j) = the same sum over the
+/// permutations with s(i) = j, leaving out |N_ij| (bounds |d det N / d N_ij|).
+template <class Scalar>
+void small_determinant(const PlacementMatrix<Scalar>& a, Complex<Scalar>& det, Scalar& permanent,
+                       Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& cofactor_size) {
+  using std::abs;
+  const int m = static_cast<int>(a.rows());
+  std::vector<int> s(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) s[static_cast<std::size_t>(i)] = i;
+  det = 0;
+  permanent = 0;
+  cofactor_size.setZero(m, m);
+  do {
+    int inversions = 0;
+    for (int i = 0; i < m; ++i)
+      for (int k = i + 1; k < m; ++k)
+        if (s[static_cast<std::size_t>(i)] > s[static_cast<std::size_t>(k)]) ++inversions;
+    Complex<Scalar> term(inversions % 2 ? -1 : 1, 0);
+    Scalar size = 1;
+    for (int i = 0; i < m; ++i) {
+      term *= a(i, s[static_cast<std::size_t>(i)]);
+      size *= abs(a(i, s[static_cast<std::size_t>(i)]));
+    }
+    det += term;
+    permanent += size;
+    for (int i = 0; i < m; ++i) {
+      Scalar others = 1;
+      for (int k = 0; k < m; ++k)
+        if (k != i) others *= abs(a(k, s[static_cast<std::size_t>(k)]));
+      cofactor_size(i, s[static_cast<std::size_t>(i)]) += others;
+    }
+  } while (std::next_permutation(s.begin(), s.end()));
+}
+
+/// The achieved poles of a diagonal A = diag(l) with m <= 4 inputs, without an eigen-solve. The
+/// closed-loop characteristic polynomial is P(s) = prod_i (s - l_i) det(I + G(s)) with
+/// G(s) = K (s I - A)^{-1} B = sum_i K_i B_i / (s - l_i) (one input: 1 + sum_i k_i b_i / (s - l_i)).
+/// With the Weierstrass corrections W_j = P(p_j) / prod_{k != j} (p_j - p_k), P(s) is also the
+/// characteristic polynomial of diag(p) - W 1^T, so by Gerschgorin every closed-loop pole lies
+/// in a disc |s - p_j| <= n |W_j|, and disjoint discs hold one pole each. The rounding errors of
+/// evaluating W_j are bounded (first order) and added to the radius. The achieved pole reported
+/// is p_j - W_j (one Durand-Kerner step); pole_error is the largest radius (relative). Returns
+/// false (nothing certified) when a requested pole coincides with an open-loop eigenvalue or
+/// the discs overlap (then the caller falls back to an eigen-solve). One input: `kappa`
+/// receives each pole's eigenvalue condition number (eigenvectors x = (A - p I)^{-1} b,
+/// y^H = k (A - p I)^{-1}); several inputs leave it as given.
+template <class Scalar>
+bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Scalar>& l, const PlacementMatrix<Scalar>& b,
+                           const std::vector<Complex<Scalar>>& poles, const std::vector<int>& mode_of_pole, Scalar scale,
+                           std::vector<Scalar>& kappa) {
+  using std::abs;
+  using std::sqrt;
+  using C = Complex<Scalar>;
+  using RM = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const int n = static_cast<int>(l.size());
+  const int m = static_cast<int>(b.cols());
+  if (m > 4) return false;
+  const Scalar u = NumericTraits<Scalar>::epsilon() / 2;
+  const auto gamma = [u](int k) { return Scalar(k) * u / (Scalar(1) - Scalar(k) * u); };
+  // products K_ai B_ib per mode i, and their sizes
+  std::vector<PlacementMatrix<Scalar>> term(m == 1 ? 0 : static_cast<std::size_t>(n));
+  std::vector<RM> term_size(m == 1 ? 0 : static_cast<std::size_t>(n));
+  std::vector<C> r1(m == 1 ? static_cast<std::size_t>(n) : 0);
+  std::vector<Scalar> r1_size(r1.size()), b_size2(r1.size()), k_size2(r1.size());
+  for (int i = 0; i < n; ++i) {
+    if (m == 1) {
+      r1[static_cast<std::size_t>(i)] = out.K(0, i) * b(i, 0);
+      b_size2[static_cast<std::size_t>(i)] = std::norm(b(i, 0));
+      k_size2[static_cast<std::size_t>(i)] = std::norm(out.K(0, i));
+      r1_size[static_cast<std::size_t>(i)] = sqrt(b_size2[static_cast<std::size_t>(i)] * k_size2[static_cast<std::size_t>(i)]);
+    } else {
+      term[static_cast<std::size_t>(i)] = out.K.col(i) * b.row(i);
+      term_size[static_cast<std::size_t>(i)] = out.K.col(i).cwiseAbs() * b.row(i).cwiseAbs();
+    }
+  }
+  std::vector<C> w(static_cast<std::size_t>(n));
+  std::vector<Scalar> radius(static_cast<std::size_t>(n));
+  if (m == 1) kappa.assign(static_cast<std::size_t>(n), Scalar(0));
+  PlacementMatrix<Scalar> g(m, m);
+  RM g_size(m, m), cofactor_size(m, m);
+  for (int j = 0; j < n; ++j) {
+    const C p = poles[static_cast<std::size_t>(j)];
+    g.setIdentity();
+    g_size.setZero();
+    Scalar bx = 0, ky = 0;
+    C yx(0, 0);
+    const Scalar coincide = std::norm(Scalar(4) * u * std::max(abs(p), scale));
+    if (m == 1) {
+      // one input: scalar sums (the hot loop of the design loop's placements)
+      C f1(1, 0);
+      Scalar f1_size = 0;
+      for (int i = 0; i < n; ++i) {
+        const C d = p - l(i);
+        const Scalar d2 = std::norm(d);
+        if (d2 <= coincide) return false;  // p_j at an open-loop eigenvalue
+        const Scalar inv2 = Scalar(1) / d2;
+        const C inv(d.real() * inv2, -d.imag() * inv2);
+        f1 += r1[static_cast<std::size_t>(i)] * inv;
+        // 1/|d| <= (|Re d| + |Im d|) / |d|^2 (within sqrt 2): a bound without a square root
+        f1_size += r1_size[static_cast<std::size_t>(i)] * (abs(d.real()) + abs(d.imag())) * inv2;
+        bx += b_size2[static_cast<std::size_t>(i)] * inv2;
+        ky += k_size2[static_cast<std::size_t>(i)] * inv2;
+        yx += r1[static_cast<std::size_t>(i)] * (inv * inv);
+      }
+      g(0, 0) = f1;
+      g_size(0, 0) = f1_size;
+    } else {
+      for (int i = 0; i < n; ++i) {
+        const C d = p - l(i);
+        const Scalar d2 = std::norm(d);
+        if (d2 <= coincide) return false;  // p_j at an open-loop eigenvalue
+        const C inv(d.real() / d2, -d.imag() / d2);
+        g += term[static_cast<std::size_t>(i)] * inv;
+        g_size += term_size[static_cast<std::size_t>(i)] * (Scalar(1) / sqrt(d2));
+      }
+    }
+    if (m == 1) kappa[static_cast<std::size_t>(j)] = sqrt(bx) * sqrt(ky) / abs(yx);
+    C f;
+    Scalar permanent;
+    if (m == 1) {
+      f = g(0, 0);
+      permanent = abs(f);
+      cofactor_size(0, 0) = 1;
+    } else {
+      small_determinant<Scalar>(g, f, permanent, cofactor_size);
+    }
+    // first-order rounding of det(I + G): of each entry of G (n terms), and of the expansion
+    const Scalar f_error = gamma(n + 4) * (cofactor_size.cwiseProduct(g_size)).sum() + gamma(2 * m + 2) * permanent;
+    // prod_i (p - l_i) / prod_{k != j} (p - p_k), the factors paired pole-by-matched-mode so
+    // that each ratio stays near 1
+    ScaledProduct<Scalar> numerator, denominator;
+    numerator.multiply(p - l(mode_of_pole[static_cast<std::size_t>(j)]));
+    for (int k = 0; k < n; ++k) {
+      if (k == j) continue;
+      const C gap = p - poles[static_cast<std::size_t>(k)];
+      if (gap == C(0)) return false;  // a repeated request: no separate discs
+      numerator.multiply(p - l(mode_of_pole[static_cast<std::size_t>(k)]));
+      denominator.multiply(gap);
+    }
+    const C pi = numerator.over(denominator);
+    w[static_cast<std::size_t>(j)] = f * pi;
+    const Scalar w_size = abs(w[static_cast<std::size_t>(j)]);
+    const Scalar rounding = Scalar(2) * f_error * abs(pi) + gamma(4 * n + 4) * w_size;
+    radius[static_cast<std::size_t>(j)] = Scalar(n) * (w_size + rounding);
+    if (!std::isfinite(static_cast<double>(radius[static_cast<std::size_t>(j)]))) return false;
+  }
+  for (int j = 0; j < n; ++j)
+    for (int k = j + 1; k < n; ++k)
+      if (std::norm(poles[static_cast<std::size_t>(j)] - poles[static_cast<std::size_t>(k)]) <=
+          std::norm(radius[static_cast<std::size_t>(j)] + radius[static_cast<std::size_t>(k)]))
+        return false;
+  out.achieved_poles.resize(static_cast<std::size_t>(n));
+  out.pole_error = 0;
+  for (int j = 0; j < n; ++j) {
+    const C p = poles[static_cast<std::size_t>(j)];
+    out.achieved_poles[static_cast<std::size_t>(j)] = p - w[static_cast<std::size_t>(j)];
+    out.pole_error = std::max(out.pole_error, radius[static_cast<std::size_t>(j)] / std::max(abs(p), scale));
+  }
+  return true;
+}
+
+/// Sets status and warning from the achieved poles: `converged` only when the worst relative
+/// error is within options.pole_tolerance; when the achieved poles came from the structured
+/// certificate (no eigen-solve), also only when a backward-stable eigen-solve of A - B K could
+/// not see them outside the tolerance (n kappa_j eps |A - B K|_F, the first-order effect of
+/// rounding A - B K), so that the verdict holds for whoever checks it numerically.
+template <class Scalar>
+void judge_placement(PolePlacement<Scalar>& out, const std::vector<Complex<Scalar>>& poles,
+                     const std::vector<Scalar>& kappa, Scalar closed_norm, bool certified,
+                     const PolePlacementOptions<Scalar>& options, Scalar scale) {
+  using std::abs;
+  out.condition = 0;
+  for (Scalar k : kappa) out.condition = std::max(out.condition, k);
+  if (kappa.empty()) out.condition = std::numeric_limits<Scalar>::infinity();
+  Scalar sensitivity = 0;  // worst predicted rounding effect of an eigen-solve, relative
+  if (certified)
+    for (std::size_t j = 0; j < poles.size() && j < kappa.size(); ++j)
+      sensitivity = std::max(sensitivity, Scalar(static_cast<double>(poles.size())) * kappa[j] *
+                                              NumericTraits<Scalar>::epsilon() * closed_norm /
+                                              std::max(abs(poles[j]), scale));
+  std::ostringstream note;
+  if (!(out.pole_error <= options.pole_tolerance)) {
+    out.status = Status::failed;
+    std::size_t worst = 0;
+    Scalar worst_error = -1;
+    for (std::size_t j = 0; j < out.achieved_poles.size(); ++j) {
+      const Scalar e = abs(out.achieved_poles[j] - poles[j]) / std::max(abs(poles[j]), scale);
+      if (e > worst_error) {
+        worst_error = e;
+        worst = j;
+      }
+    }
+    note << "the achieved poles miss the request by " << static_cast<double>(out.pole_error)
+         << " (relative; pole_tolerance " << static_cast<double>(options.pole_tolerance) << ")";
+    if (!out.achieved_poles.empty())
+      note << ": pole " << worst << " requested " << poles[worst] << ", achieved " << out.achieved_poles[worst];
+    note << "; closed-loop condition number " << static_cast<double>(out.condition);
+  } else if (!(sensitivity <= options.pole_tolerance)) {
+    out.status = Status::failed;
+    note << "the poles are placed (error " << static_cast<double>(out.pole_error)
+         << ") but so sensitive that rounding A - B K moves them by up to " << static_cast<double>(sensitivity)
+         << " (relative; pole_tolerance " << static_cast<double>(options.pole_tolerance)
+         << "): closed-loop condition number " << static_cast<double>(out.condition);
+  } else {
+    out.status = Status::converged;
+    if (!kappa.empty() && out.condition > options.condition_warning)
+      note << "closed-loop condition number " << static_cast<double>(out.condition)
+           << ": the placed poles are sensitive to model errors";
+  }
+  const std::string text = note.str();
+  if (!text.empty()) out.warning = out.warning.empty() ? text : out.warning + "; " + text;
+}
+
+/// Gaussian elimination with partial pivoting of an upper Hessenberg H - p I (O(n^2)), applied
+/// to the right-hand sides y in place. Returns false when a pivot is below `floor` (H - p I
+/// singular to working accuracy).
+template <class Scalar>
+bool solve_shifted_hessenberg(const PlacementMatrix<Scalar>& h, const Complex<Scalar>& p, PlacementMatrix<Scalar>& y,
+                              Scalar floor) {
+  using std::abs;
+  const Eigen::Index n = h.rows();
+  PlacementMatrix<Scalar> u = h;
+  u.diagonal().array() -= p;
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    if (abs(u(k + 1, k)) > abs(u(k, k))) {
+      u.row(k).tail(n - k).swap(u.row(k + 1).tail(n - k));
+      y.row(k).swap(y.row(k + 1));
+    }
+    if (abs(u(k, k)) <= floor) return false;
+    const Complex<Scalar> factor = u(k + 1, k) / u(k, k);
+    if (factor != Complex<Scalar>(0)) {
+      u.row(k + 1).tail(n - k - 1) -= factor * u.row(k).tail(n - k - 1);
+      y.row(k + 1) -= factor * y.row(k);
+    }
+    u(k + 1, k) = 0;
+  }
+  if (abs(u(n - 1, n - 1)) <= floor) return false;
+  u.template triangularView<Eigen::Upper>().solveInPlace(y);
+  return true;
+}
+
+/// The unitary similarity A = Q H Q^H to upper Hessenberg form, with Q^H b = beta e_1 for the
+/// first column b of `b` when `controller` is set (the controller-Hessenberg form of one
+/// input). Done in real arithmetic for real data, so that Q and H are exactly real.
+template <class Scalar>
+void hessenberg_form(const PlacementMatrix<Scalar>& a, const PlacementMatrix<Scalar>& b, bool controller, bool real_data,
+                     PlacementMatrix<Scalar>& h, PlacementMatrix<Scalar>& q) {
+  const Eigen::Index n = a.rows();
+  auto reduce = [&](const auto& ar, const auto& br, auto& hr, auto& qr_out) {
+    using Mat = std::decay_t<decltype(hr)>;
+    Mat q0 = Mat::Identity(n, n);
+    if (controller) {
+      Eigen::HouseholderQR<Mat> qr(br.col(0));
+      q0 = qr.householderQ() * Mat::Identity(n, n);
+    }
+    const Mat a1 = q0.adjoint() * ar * q0;
+    if (n <= 2) {
+      hr = a1;
+      qr_out = q0;
+      return;
+    }
+    Eigen::HessenbergDecomposition<Mat> hd(a1);
+    hr = hd.matrixH();
+    qr_out = q0 * Mat(hd.matrixQ());
+  };
+  if (real_data) {
+    using RMat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    RMat hr, qr;
+    reduce(RMat(a.real()), RMat(b.real()), hr, qr);
+    h = hr.template cast<Complex<Scalar>>();
+    q = qr.template cast<Complex<Scalar>>();
+  } else {
+    reduce(a, b, h, q);
+  }
+  // exact zeros below the subdiagonal (the reduction leaves rounding-level entries there)
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) h(i, j) = 0;
+}
+
 }  // namespace detail
 
 /// Ackermann's formula, k' = e_n' P^{-1} phi(A) with P = [b, Ab, ..., A^{n-1} b] and phi the
-/// desired characteristic polynomial — the Bass-Gura formula of sec. 4.2 in closed form.
+/// desired characteristic polynomial: the Bass-Gura formula of sec. 4.2 in closed form. Kept
+/// for comparison only: its error grows like cond(P) * eps, and cond(P) grows exponentially
+/// with the order (1e20 for a 10-state modal model, issue 11), so beyond ~8 states it places the
+/// poles wrongly. `condition` here is cond(P); the achieved poles come from an eigen-solve.
 template <class Scalar>
-PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a,
-                                               const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& b,
-                                               const std::vector<Complex<Scalar>>& poles,
-                                               const PolePlacementOptions<Scalar>& options = {}) {
+PolePlacement<Scalar> ackermann(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a,
+                                const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& b,
+                                const std::vector<Complex<Scalar>>& poles, const PolePlacementOptions<Scalar>& options = {}) {
   using M = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
   const int n = static_cast<int>(a.rows());
   FLEXARM_CHECK(a.cols() == n && b.size() == n, "A, b", "A must be n x n and b of length n");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
   PolePlacement<Scalar> out;
+  out.method = "Ackermann";
   M p(n, n);
   p.col(0) = b;
   for (int k = 1; k < n; ++k) p.col(k) = a * p.col(k - 1);
-  out.condition = detail::condition_number<Scalar>(p);
-  if (!std::isfinite(static_cast<double>(out.condition))) {
-    out.status = Status::failed;
+  const Scalar cond = detail::condition_number<Scalar>(p);
+  if (!std::isfinite(static_cast<double>(cond))) {
     out.warning = "the model is not controllable from this input (singular controllability matrix)";
     return out;
   }
@@ -73,114 +572,519 @@ PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scala
   e(n - 1) = 1;
   const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> q = p.transpose().fullPivLu().solve(e);
   out.K = (phi.transpose() * q).transpose();
-  out.status = Status::converged;
   out.iterations = 1;
-  if (out.condition > options.condition_warning)
-    out.warning = "controllability matrix condition number " + std::to_string(static_cast<double>(out.condition)) +
-                  " exceeds " + std::to_string(static_cast<double>(options.condition_warning)) +
-                  ": the placed poles may be inaccurate";
+  const Scalar scale = detail::pole_error_scale(poles, options);
+  detail::achieved_by_eigen_solve<Scalar>(out, a, M(b), poles, scale);
+  detail::judge_placement<Scalar>(out, poles, {}, 0, false, options, scale);
+  out.condition = cond;
   return out;
 }
 
+namespace detail {
+
+/// One input, A = diag(l): the closed form k_i b_i = prod_j (l_i - p_j) / prod_{j != i}
+/// (l_i - l_j) (partial fractions of prod (s - p_j) / prod (s - l_i)), O(n^2).
+template <class Scalar>
+PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a, const PlacementVector<Scalar>& b,
+                                               const std::vector<Complex<Scalar>>& poles,
+                                               const PolePlacementOptions<Scalar>& options) {
+  using std::abs;
+  using C = Complex<Scalar>;
+  const int n = static_cast<int>(a.rows());
+  PolePlacement<Scalar> out;
+  out.method = "modal closed form";
+  out.iterations = 1;
+  const PlacementVector<Scalar> l = a.diagonal();
+  for (int i = 0; i < n; ++i) {
+    if (b(i) == C(0)) {
+      std::ostringstream s;
+      s << "mode " << i << " (eigenvalue " << l(i) << ") is not controllable from this input (b[" << i
+        << "] = 0): its eigenvalue condition number is infinite and the poles cannot be placed";
+      out.warning = s.str();
+      return out;
+    }
+    for (int k = i + 1; k < n; ++k)
+      if (l(i) == l(k)) {
+        std::ostringstream s;
+        s << "modes " << i << " and " << k << " share the eigenvalue " << l(i)
+          << ": with one input a repeated eigenvalue of a diagonal A is not controllable (condition number infinite)";
+        out.warning = s.str();
+        return out;
+      }
+  }
+  // pair each requested pole with an open-loop eigenvalue (nearest first) so that the ratios
+  // (l_i - p_j) / (l_i - l_j) of the products stay near 1
+  std::vector<C> lv(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) lv[static_cast<std::size_t>(i)] = l(i);
+  const Scalar scale = pole_error_scale(poles, options);
+  const std::vector<int> mode_of_pole = pair_nearest(poles, lv);
+  std::vector<int> pole_of_mode(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) pole_of_mode[static_cast<std::size_t>(mode_of_pole[static_cast<std::size_t>(j)])] = j;
+  out.K.resize(1, n);
+  for (int i = 0; i < n; ++i) {
+    ScaledProduct<Scalar> numerator, denominator;
+    numerator.multiply(l(i) - poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(i)])]);
+    for (int k = 0; k < n; ++k)
+      if (k != i) {
+        numerator.multiply(l(i) - poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(k)])]);
+        denominator.multiply(l(i) - l(k));
+      }
+    out.K(0, i) = numerator.over(denominator) / b(i);
+  }
+  if (!out.K.allFinite()) {
+    out.warning = "the modal gains overflow: the open-loop eigenvalues are too close for one input to separate them";
+    return out;
+  }
+  const std::vector<int> partner = conjugate_partners(poles);
+  if (is_real_matrix(a) && is_real_matrix(b) && conjugate_closed<Scalar>(partner))
+    out.K = out.K.real().template cast<C>();
+  std::vector<Scalar> kappa;
+  if (achieved_for_diagonal<Scalar>(out, l, PlacementMatrix<Scalar>(b), poles, mode_of_pole, scale, kappa)) {
+    const std::string before = out.warning;
+    judge_placement<Scalar>(out, poles, kappa, (a - b * out.K).norm(), true, options, scale);
+    if (out.status == Status::converged) return out;
+    out.warning = before;  // not confirmed by the certificate: the eigen-solve decides
+  }
+  achieved_by_eigen_solve<Scalar>(out, a, PlacementMatrix<Scalar>(b), poles, scale);
+  kappa.clear();
+  Eigen::ComplexEigenSolver<PlacementMatrix<Scalar>> es(a - b * out.K, true);
+  if (es.info() == Eigen::Success) {
+    Eigen::PartialPivLU<PlacementMatrix<Scalar>> lu(es.eigenvectors());
+    const PlacementMatrix<Scalar> left = lu.inverse();
+    const Scalar huge = Scalar(1) / NumericTraits<Scalar>::epsilon();
+    for (int j = 0; j < n; ++j) {
+      const Scalar k = es.eigenvectors().col(j).norm() * left.row(j).norm();
+      kappa.push_back(std::isfinite(static_cast<double>(k)) && k < huge ? k : std::numeric_limits<Scalar>::infinity());
+    }
+  }
+  judge_placement<Scalar>(out, poles, kappa, Scalar(0), false, options, scale);
+  return out;
+}
+
+/// One input, general A: in the controller-Hessenberg form Q^H A Q = H, Q^H b = beta e_1, the
+/// null vector z = (omega, x) of [beta e_1, H - p I] is found by one triangular solve (its first
+/// n columns are upper triangular with the diagonal beta, h_21, ..., h_n,n-1: nonzero exactly
+/// when (A, b) is controllable), also when p is an eigenvalue of A. Then (H - b~ K~) x = p x
+/// with K~ x = -omega; a repeated pole takes the next vector of a Jordan chain. K~ X = -omega'
+/// is one linear solve, K = K~ Q^H. O(n^3).
+template <class Scalar>
+PolePlacement<Scalar> place_hessenberg_single_input(const PlacementMatrix<Scalar>& a, const PlacementVector<Scalar>& b,
+                                                    const std::vector<Complex<Scalar>>& poles,
+                                                    const PolePlacementOptions<Scalar>& options) {
+  using std::abs;
+  using C = Complex<Scalar>;
+  using M = PlacementMatrix<Scalar>;
+  using V = PlacementVector<Scalar>;
+  const int n = static_cast<int>(a.rows());
+  PolePlacement<Scalar> out;
+  out.method = "Hessenberg eigenvectors";
+  out.iterations = 1;
+  const bool real_data = is_real_matrix(a) && is_real_matrix(b);
+  M h, q;
+  hessenberg_form<Scalar>(a, M(b), true, real_data, h, q);
+  const V bt = q.adjoint() * b;
+  const Scalar floor = Scalar(n) * NumericTraits<Scalar>::epsilon() * std::max(a.norm(), b.norm());
+  {
+    // the diagonal of the triangular part: beta, h_21, ..., h_n,n-1
+    if (abs(bt(0)) <= floor) {
+      out.warning = "b = 0: the model is not controllable from this input (condition number infinite)";
+      return out;
+    }
+    for (int k = 0; k + 1 < n; ++k)
+      if (abs(h(k + 1, k)) <= floor) {
+        std::ostringstream s;
+        s << "the model is not controllable from this input: its controllable subspace has dimension " << k + 1
+          << " of " << n << " (controller-Hessenberg subdiagonal h(" << k + 1 << "," << k
+          << ") = 0; condition number infinite)";
+        out.warning = s.str();
+        return out;
+      }
+  }
+  const Scalar scale = pole_error_scale(poles, options);
+  M x(n, n);
+  V omega(n);
+  M t(n, n);
+  bool defective = false;
+  for (int j = 0; j < n; ++j) {
+    const C p = poles[static_cast<std::size_t>(j)];
+    // the previous occurrence of this pole, if any: then the next Jordan-chain vector
+    int previous = -1;
+    for (int k = j - 1; k >= 0; --k)
+      if (abs(poles[static_cast<std::size_t>(k)] - p) <= Scalar(4) * NumericTraits<Scalar>::epsilon() * std::max(abs(p), scale)) {
+        previous = k;
+        break;
+      }
+    t.setZero();
+    t(0, 0) = bt(0);
+    t.rightCols(n - 1) = h.leftCols(n - 1);
+    for (int k = 0; k + 1 < n; ++k) t(k, k + 1) -= p;
+    V z(n + 1);
+    if (previous < 0) {
+      V rhs = -h.col(n - 1);
+      rhs(n - 1) += p;
+      z.head(n) = t.template triangularView<Eigen::Upper>().solve(rhs);
+      z(n) = 1;
+    } else {
+      defective = true;
+      z.head(n) = t.template triangularView<Eigen::Upper>().solve(x.col(previous));
+      z(n) = 0;
+    }
+    const Scalar size = z.tail(n).norm();
+    if (!(size > Scalar(0)) || !std::isfinite(static_cast<double>(size))) {
+      out.warning = "the closed-loop eigenvector of a requested pole overflows: the placement is too ill-conditioned";
+      return out;
+    }
+    omega(j) = z(0) / size;
+    x.col(j) = z.tail(n) / size;
+  }
+  Eigen::PartialPivLU<M> lu(x.transpose());
+  const M kt = lu.solve(-omega).transpose();  // K~ X = -omega', i.e. X^T K~^T = -omega
+  out.K = kt * q.adjoint();
+  if (!out.K.allFinite()) {
+    out.warning = "the closed-loop eigenvectors are dependent: the poles cannot be placed with this input";
+    return out;
+  }
+  if (real_data && conjugate_closed<Scalar>(conjugate_partners(poles))) out.K = out.K.real().template cast<C>();
+  achieved_by_eigen_solve<Scalar>(out, a, M(b), poles, scale);
+  std::vector<Scalar> kappa;
+  if (defective) {
+    kappa.assign(static_cast<std::size_t>(n), std::numeric_limits<Scalar>::infinity());
+    out.warning = "a repeated pole with one input: the closed loop has a Jordan block there (condition number "
+                  "infinite), and rounding moves its poles by about eps^(1/multiplicity)";
+  } else {
+    const M left = lu.inverse();  // (X^T)^{-1}: its columns are the rows of X^{-1}
+    for (int j = 0; j < n; ++j) kappa.push_back(left.col(j).norm());  // |x_j| = 1
+  }
+  judge_placement<Scalar>(out, poles, kappa, 0, false, options, scale);
+  return out;
+}
+
+}  // namespace detail
+
+/// State-feedback pole placement for one input (sec. 4.2): k with eig(A - b k) = poles.
+/// A diagonal A (the modal models of the design loop) takes the closed form in modal
+/// coordinates, k_i b_i = prod_j (l_i - p_j) / prod_{j != i} (l_i - l_j), and its achieved poles
+/// are certified without an eigen-solve; any other A the eigenvector method in
+/// controller-Hessenberg form. Both are accurate at any order (unlike Ackermann's formula, see
+/// `ackermann`). An uncontrollable mode (b_i = 0) gives status `failed` with the mode named.
+template <class Scalar>
+PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a,
+                                               const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& b,
+                                               const std::vector<Complex<Scalar>>& poles,
+                                               const PolePlacementOptions<Scalar>& options = {}) {
+  const int n = static_cast<int>(a.rows());
+  FLEXARM_CHECK(a.cols() == n && b.size() == n, "A, b", "A must be n x n and b of length n");
+  FLEXARM_CHECK(n >= 1, "A", "needs at least one state");
+  FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
+  FLEXARM_CHECK(a.allFinite() && b.allFinite(), "A, b", "must be finite");
+  for (const auto& p : poles) FLEXARM_CHECK(std::isfinite(static_cast<double>(std::abs(p))), "poles", "must be finite");
+  if (detail::is_diagonal_matrix<Scalar>(a)) return detail::place_modal_single_input<Scalar>(a, b, poles, options);
+  return detail::place_hessenberg_single_input<Scalar>(a, b, poles, options);
+}
+
+namespace detail {
+
+/// B square and invertible: any eigenvector basis works; X = I (or, for real data and
+/// conjugate-closed poles, the 2x2 real blocks [sigma, omega; -omega, sigma], whose
+/// eigenvectors are orthonormal) gives the closed loop M with cond X = 1, K = B^{-1} (A - M).
+template <class Scalar>
+PolePlacement<Scalar> place_square(const PlacementMatrix<Scalar>& a, const PlacementMatrix<Scalar>& b,
+                                   const std::vector<Complex<Scalar>>& poles, const PolePlacementOptions<Scalar>& options) {
+  using C = Complex<Scalar>;
+  using M = PlacementMatrix<Scalar>;
+  const int n = static_cast<int>(a.rows());
+  PolePlacement<Scalar> out;
+  out.method = "square B";
+  out.iterations = 1;
+  Eigen::FullPivLU<M> lu(b);
+  lu.setThreshold(Scalar(n) * NumericTraits<Scalar>::epsilon());
+  if (!lu.isInvertible()) {
+    out.warning = "B is square but singular (does not have full column rank)";
+    return out;
+  }
+  const std::vector<int> partner = conjugate_partners(poles);
+  const bool real_data = is_real_matrix(a) && is_real_matrix(b);
+  M closed = M::Zero(n, n);
+  if (real_data && conjugate_closed<Scalar>(partner)) {
+    std::vector<bool> done(static_cast<std::size_t>(n), false);
+    for (int j = 0; j < n; ++j) {
+      if (done[static_cast<std::size_t>(j)]) continue;
+      const int k = partner[static_cast<std::size_t>(j)];
+      const C p = poles[static_cast<std::size_t>(j)];
+      if (k == j) {
+        closed(j, j) = p.real();
+      } else {
+        const Scalar w = p.imag();
+        closed(j, j) = closed(k, k) = p.real();
+        closed(j, k) = w;
+        closed(k, j) = -w;
+        done[static_cast<std::size_t>(k)] = true;
+      }
+      done[static_cast<std::size_t>(j)] = true;
+    }
+  } else {
+    for (int j = 0; j < n; ++j) closed(j, j) = poles[static_cast<std::size_t>(j)];
+  }
+  out.K = lu.solve(a - closed);
+  if (real_data && conjugate_closed<Scalar>(partner)) out.K = out.K.real().template cast<C>();
+  const Scalar scale = pole_error_scale(poles, options);
+  achieved_by_eigen_solve<Scalar>(out, a, b, poles, scale);
+  // a repeated pole still has n independent (orthonormal) eigenvectors here: kappa = 1
+  judge_placement<Scalar>(out, poles, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(1)), 0, false, options,
+                          scale);
+  return out;
+}
+
+/// For KNV: an orthonormal basis Q (n x d) of S = {x : (H - p I) x in range(B)}, the allowed
+/// closed-loop eigenvectors for pole p, with W (m x d) such that (H - p I) Q = B W (so x = Q a
+/// needs K x = W a).
+template <class Scalar>
+struct EigenvectorSpace {
+  PlacementMatrix<Scalar> basis, input;
+};
+
+template <class Scalar>
+EigenvectorSpace<Scalar> eigenvector_space(const PlacementMatrix<Scalar>& h, const PlacementMatrix<Scalar>& b,
+                                           const Complex<Scalar>& p, bool diagonal, Scalar floor) {
+  using std::abs;
+  using M = PlacementMatrix<Scalar>;
+  const Eigen::Index n = h.rows(), m = b.cols();
+  EigenvectorSpace<Scalar> s;
+  // S = range((H - p I)^{-1} B) when p is not an eigenvalue of H
+  M y = b;
+  bool regular = true;
+  if (diagonal) {
+    for (Eigen::Index i = 0; i < n && regular; ++i) {
+      const Complex<Scalar> d = h(i, i) - p;
+      if (std::norm(d) <= floor * floor)
+        regular = false;
+      else
+        y.row(i) *= reciprocal(d);
+    }
+  } else {
+    regular = solve_shifted_hessenberg<Scalar>(h, p, y, floor);
+  }
+  if (regular) {
+    // Y = Q R by Gram-Schmidt with one reorthogonalisation (O(n m^2), stable for these few
+    // columns); then (H - p I) Q = B R^{-1}
+    M r = M::Zero(m, m);
+    s.basis = y;
+    bool independent = true;
+    for (Eigen::Index c = 0; c < m && independent; ++c) {
+      for (int pass = 0; pass < 2; ++pass)
+        for (Eigen::Index k = 0; k < c; ++k) {
+          const Complex<Scalar> proj = s.basis.col(k).dot(s.basis.col(c));
+          r(k, c) += proj;
+          s.basis.col(c) -= proj * s.basis.col(k);
+        }
+      const Scalar size = s.basis.col(c).norm();
+      independent = size > Scalar(0) && std::isfinite(static_cast<double>(size));
+      r(c, c) = size;
+      if (independent) s.basis.col(c) /= size;
+    }
+    if (independent) {
+      s.input = r.template triangularView<Eigen::Upper>().solve(M::Identity(m, m));
+      if (s.input.allFinite()) return s;
+    }
+  }
+  // p at (or next to) an eigenvalue: the null space of [H - p I, -B] by a rank-revealing QR of
+  // its adjoint, O(n^3) for this pole only
+  M stacked(n, n + m);
+  stacked.leftCols(n) = h;
+  stacked.leftCols(n).diagonal().array() -= p;
+  stacked.rightCols(m) = -b;
+  Eigen::ColPivHouseholderQR<M> cqr(stacked.adjoint());
+  cqr.setThreshold(Scalar(n + m) * NumericTraits<Scalar>::epsilon());
+  const Eigen::Index rank = cqr.rank();
+  const M full = cqr.householderQ() * M::Identity(n + m, n + m);
+  const M null = full.rightCols(n + m - rank);
+  Eigen::HouseholderQR<M> xqr(null.topRows(n));
+  const Eigen::Index d = null.cols();
+  s.basis = xqr.householderQ() * M::Identity(n, d);
+  const M r = xqr.matrixQR().topRows(d).template triangularView<Eigen::Upper>();
+  s.input = r.transpose().template triangularView<Eigen::Lower>().solve(null.bottomRows(m).transpose()).transpose();
+  return s;
+}
+
+}  // namespace detail
+
 /// Robust pole placement for several inputs: Kautsky, Nichols & Van Dooren (1985), method 0.
-/// B = [U0 U1][Z; 0]; each closed-loop eigenvector x_j must lie in S_j = null(U1^H (A - p_j I));
-/// sweeps replace x_j by the projection onto S_j of the direction orthogonal to the other
-/// eigenvectors, which drives X towards orthogonality (small cond X: poles insensitive to
-/// perturbation). Then K = Z^{-1} U0^H (A - X diag(p) X^{-1}).
+/// Each closed-loop eigenvector x_j must lie in S_j = {x : (A - p_j I) x in range(B)}, here
+/// range((H - p_j I)^{-1} B~) in Hessenberg coordinates (a diagonal A is used as it is), O(n^2 m)
+/// per pole. A sweep replaces each x_j by the unit vector of S_j closest to the normal of the
+/// other eigenvectors, which is the j-th row of X^{-1}; X^{-1} is kept up to date by a
+/// Sherman-Morrison rank-one update per replacement (O(n^2), no QR per column), and |det X|
+/// (KNV's measure, maximised by each step) by the same update's scalar. Then K X = [c_1 ...],
+/// c_j = K x_j read off S_j's basis, is one linear solve. B square: `detail::place_square`.
 /// If A, B are real and the poles closed under conjugation, conjugate poles get conjugate
-/// eigenvectors, so K is real to rounding.
+/// eigenvectors, so K is real.
 template <class Scalar>
 PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a,
                                   const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& b,
                                   const std::vector<Complex<Scalar>>& poles,
                                   const PolePlacementOptions<Scalar>& options = {}) {
   using std::abs;
-  using M = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
-  using V = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>;
+  using std::log;
+  using C = Complex<Scalar>;
+  using M = Eigen::Matrix<C, Eigen::Dynamic, Eigen::Dynamic>;
+  using V = Eigen::Matrix<C, Eigen::Dynamic, 1>;
   const int n = static_cast<int>(a.rows());
   const int m = static_cast<int>(b.cols());
   FLEXARM_CHECK(a.cols() == n && b.rows() == n, "A, B", "A must be n x n and B n x m");
   FLEXARM_CHECK(m >= 1 && m <= n, "B", "needs between 1 and n columns");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
+  FLEXARM_CHECK(a.allFinite() && b.allFinite(), "A, B", "must be finite");
+  for (const auto& p : poles) FLEXARM_CHECK(std::isfinite(static_cast<double>(std::abs(p))), "poles", "must be finite");
   if (m == 1) return place_poles_single_input<Scalar>(a, b.col(0), poles, options);
+  if (m == n) return detail::place_square<Scalar>(a, b, poles, options);
 
   PolePlacement<Scalar> out;
-  Eigen::HouseholderQR<M> qr(b);
-  const M q = qr.householderQ() * M::Identity(n, n);
-  const M z = qr.matrixQR().topRows(m).template triangularView<Eigen::Upper>();
-  const M u0 = q.leftCols(m), u1 = q.rightCols(n - m);
-  if (detail::condition_number<Scalar>(z) > Scalar(1) / NumericTraits<Scalar>::epsilon()) {
-    out.warning = "B does not have full column rank";
+  out.method = "KNV";
+  const bool real_data = detail::is_real_matrix(a) && detail::is_real_matrix(b);
+  const bool diagonal = detail::is_diagonal_matrix<Scalar>(a);
+  M h, q;
+  if (diagonal) {
+    h = a;
+  } else {
+    detail::hessenberg_form<Scalar>(a, b, false, real_data, h, q);
+  }
+  const M bt = diagonal ? b : M(q.adjoint() * b);
+  {
+    Eigen::JacobiSVD<M> svd(bt);
+    const auto& sv = svd.singularValues();
+    if (!(sv(m - 1) > Scalar(n) * NumericTraits<Scalar>::epsilon() * sv(0))) {
+      out.warning = "B does not have full column rank";
+      return out;
+    }
+  }
+  if (diagonal)
+    for (int i = 0; i < n; ++i)
+      if (b.row(i).squaredNorm() == Scalar(0)) {
+        std::ostringstream s;
+        s << "mode " << i << " (eigenvalue " << a(i, i) << ") is not controllable (row " << i
+          << " of B is 0): its eigenvalue condition number is infinite and the poles cannot be placed";
+        out.warning = s.str();
+        return out;
+      }
+  const Scalar scale = detail::pole_error_scale(poles, options);
+  const std::vector<int> partner = real_data ? detail::conjugate_partners(poles) : std::vector<int>(static_cast<std::size_t>(n), -1);
+  // follower: a pole whose eigenvector is the conjugate of its partner's
+  auto follower = [&](int j) {
+    const int k = partner[static_cast<std::size_t>(j)];
+    return k >= 0 && k < j;
+  };
+  const Scalar floor = Scalar(n) * NumericTraits<Scalar>::epsilon() * std::max(h.norm(), Scalar(1e-300));
+  std::vector<detail::EigenvectorSpace<Scalar>> space(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    auto& sj = space[static_cast<std::size_t>(j)];
+    if (follower(j)) {
+      const auto& lead = space[static_cast<std::size_t>(partner[static_cast<std::size_t>(j)])];
+      sj.basis = lead.basis.conjugate();
+      sj.input = lead.input.conjugate();
+    } else {
+      sj = detail::eigenvector_space<Scalar>(h, bt, poles[static_cast<std::size_t>(j)], diagonal, floor);
+    }
+  }
+  // starting eigenvectors: for a diagonal A the projection of the unit vector of the nearest
+  // open-loop mode (X starts near I when the poles move little), else a basis vector
+  std::vector<int> mode_of_pole;
+  if (diagonal) {
+    std::vector<C> lv(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) lv[static_cast<std::size_t>(i)] = a(i, i);
+    mode_of_pole = detail::pair_nearest(poles, lv);
+  }
+  M x(n, n);
+  std::vector<V> coefficient(static_cast<std::size_t>(n));  // x_j = basis_j * coefficient_j
+  for (int j = 0; j < n; ++j) {
+    if (follower(j)) continue;
+    const M& s = space[static_cast<std::size_t>(j)].basis;
+    V c = V::Zero(s.cols());
+    if (diagonal) c = s.row(mode_of_pole[static_cast<std::size_t>(j)]).adjoint();
+    if (!(c.norm() > Scalar(1e-8))) {
+      c.setZero();
+      c(j % s.cols()) = 1;
+    }
+    c /= c.norm();
+    coefficient[static_cast<std::size_t>(j)] = c;
+    x.col(j) = s * c;
+    const int k = partner[static_cast<std::size_t>(j)];
+    if (k > j) {
+      coefficient[static_cast<std::size_t>(k)] = c.conjugate();
+      x.col(k) = x.col(j).conjugate();
+    }
+  }
+  Eigen::PartialPivLU<M> lu(x);
+  if (!(lu.rcond() > NumericTraits<Scalar>::epsilon())) {
+    out.warning = "no independent set of closed-loop eigenvectors to start from: the poles cannot be placed "
+                  "(uncontrollable model, or a pole repeated more often than there are inputs)";
     return out;
   }
-  const bool real_data = a.imag().cwiseAbs().maxCoeff() == Scalar(0) && b.imag().cwiseAbs().maxCoeff() == Scalar(0);
-  // partner[j]: index of the conjugate pole when the data are real, else -1
-  std::vector<int> partner(static_cast<std::size_t>(n), -1);
-  if (real_data)
-    for (int j = 0; j < n; ++j) {
-      if (poles[static_cast<std::size_t>(j)].imag() == Scalar(0) || partner[static_cast<std::size_t>(j)] >= 0) continue;
-      for (int k = j + 1; k < n; ++k)
-        if (partner[static_cast<std::size_t>(k)] < 0 &&
-            abs(poles[static_cast<std::size_t>(k)] - std::conj(poles[static_cast<std::size_t>(j)])) <=
-                Scalar(1e-12) * abs(poles[static_cast<std::size_t>(j)])) {
-          partner[static_cast<std::size_t>(j)] = k;
-          partner[static_cast<std::size_t>(k)] = j;
-          break;
-        }
-    }
-  std::vector<M> basis(static_cast<std::size_t>(n));  // S_j, n x m, orthonormal
-  M x(n, n);
-  for (int j = 0; j < n; ++j) {
-    const M mj = u1.adjoint() * (a - poles[static_cast<std::size_t>(j)] * M::Identity(n, n));
-    Eigen::JacobiSVD<M> svd(mj, Eigen::ComputeFullV);
-    basis[static_cast<std::size_t>(j)] = svd.matrixV().rightCols(m);
-    x.col(j) = basis[static_cast<std::size_t>(j)].col(j % m);
-  }
-  for (int j = 0; j < n; ++j)
-    if (partner[static_cast<std::size_t>(j)] >= 0 && partner[static_cast<std::size_t>(j)] < j)
-      x.col(j) = x.col(partner[static_cast<std::size_t>(j)]).conjugate();
-  Scalar previous = detail::condition_number<Scalar>(x);
+  M g = lu.inverse();  // rows g_j: g_j x_k = delta_jk
+  // replace column j of X by xj, updating G = X^{-1}; returns log|det X'/det X| (or NaN: skipped)
+  auto replace = [&](int j, const V& xj) -> Scalar {
+    const V delta = xj - x.col(j);
+    const C denominator = C(1) + (g.row(j) * delta).value();
+    if (!(abs(denominator) > Scalar(1e-12))) return std::numeric_limits<Scalar>::quiet_NaN();
+    const V gd = g * delta;
+    const Eigen::Matrix<C, 1, Eigen::Dynamic> gj = g.row(j) / denominator;
+    g.noalias() -= gd * gj;
+    x.col(j) = xj;
+    return log(abs(denominator));
+  };
   for (int sweep = 1; sweep <= options.max_sweeps; ++sweep) {
     out.iterations = sweep;
+    Scalar change = 0;  // log |det X| gained this sweep
     for (int j = 0; j < n; ++j) {
-      const int pj = partner[static_cast<std::size_t>(j)];
-      if (pj >= 0 && pj < j) continue;  // set from its partner
-      M others(n, n - 1);
-      for (int k = 0, c = 0; k < n; ++k)
-        if (k != j) others.col(c++) = x.col(k);
-      Eigen::HouseholderQR<M> oq(others);
-      const V y = (oq.householderQ() * M::Identity(n, n)).col(n - 1);
-      const M& s = basis[static_cast<std::size_t>(j)];
-      V xj = s * (s.adjoint() * y);
-      if (xj.norm() <= NumericTraits<Scalar>::epsilon()) continue;
-      x.col(j) = xj / xj.norm();
-      if (pj >= 0) x.col(pj) = x.col(j).conjugate();
+      if (follower(j)) continue;
+      const auto& s = space[static_cast<std::size_t>(j)];
+      V c = s.basis.adjoint() * g.row(j).adjoint();  // projection of the normal of the others
+      const Scalar size = c.norm();
+      if (!(size > Scalar(0)) || !std::isfinite(static_cast<double>(size))) continue;
+      c /= size;
+      const V xj = s.basis * c;
+      const V previous = x.col(j);
+      const Scalar gained = replace(j, xj);
+      if (std::isnan(static_cast<double>(gained))) continue;
+      const int k = partner[static_cast<std::size_t>(j)];
+      if (k > j) {
+        const Scalar also = replace(k, xj.conjugate());
+        if (std::isnan(static_cast<double>(also))) {
+          replace(j, previous);  // keep the pair conjugate: undo the step
+          continue;
+        }
+        coefficient[static_cast<std::size_t>(k)] = c.conjugate();
+        change += also;
+      }
+      coefficient[static_cast<std::size_t>(j)] = c;
+      change += gained;
     }
-    const Scalar cond = detail::condition_number<Scalar>(x);
-    const bool done = abs(previous - cond) <= options.sweep_tolerance * cond;
-    previous = cond;
-    if (done) break;
+    if (abs(change) <= options.sweep_tolerance) break;
   }
-  out.condition = previous;
-  if (!std::isfinite(static_cast<double>(out.condition)) || out.condition > Scalar(1) / NumericTraits<Scalar>::epsilon()) {
-    out.status = Status::failed;
-    out.warning = "no independent set of closed-loop eigenvectors: the poles cannot be placed (uncontrollable model, or a pole repeated more often than there are inputs)";
+  // K~ X = [W_1 a_1, ..., W_n a_n], from a fresh factorisation of X
+  M w(m, n);
+  for (int j = 0; j < n; ++j)
+    w.col(j) = space[static_cast<std::size_t>(j)].input * coefficient[static_cast<std::size_t>(j)];
+  Eigen::PartialPivLU<M> xlu(x.transpose());
+  const M kt = xlu.solve(w.transpose()).transpose();
+  out.K = diagonal ? kt : M(kt * q.adjoint());
+  if (!out.K.allFinite()) {
+    out.warning = "no independent set of closed-loop eigenvectors: the poles cannot be placed (uncontrollable model, "
+                  "or a pole repeated more often than there are inputs)";
     return out;
   }
-  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> d(n);
-  for (int j = 0; j < n; ++j) d(j) = poles[static_cast<std::size_t>(j)];
-  const M closed = x * d.asDiagonal() * x.inverse();
-  out.K = z.template triangularView<Eigen::Upper>().solve(u0.adjoint() * (a - closed));
-  if (real_data) {
-    bool conj_closed = true;
-    for (int j = 0; j < n; ++j)
-      if (poles[static_cast<std::size_t>(j)].imag() != Scalar(0) && partner[static_cast<std::size_t>(j)] < 0) conj_closed = false;
-    if (conj_closed) out.K = out.K.real().template cast<Complex<Scalar>>();
+  if (real_data && detail::conjugate_closed<Scalar>(partner)) out.K = out.K.real().template cast<C>();
+  // kappa_j = |x_j| |g_j| from G = X^{-1} as updated (rounding in G changes kappa, a
+  // sensitivity, only in its last digits)
+  std::vector<Scalar> kappa;
+  for (int j = 0; j < n; ++j) kappa.push_back(x.col(j).norm() * g.row(j).norm());
+  if (diagonal && detail::achieved_for_diagonal<Scalar>(out, a.diagonal(), b, poles, mode_of_pole, scale, kappa)) {
+    const std::string before = out.warning;
+    detail::judge_placement<Scalar>(out, poles, kappa, M(a - b * out.K).norm(), true, options, scale);
+    if (out.status == Status::converged) return out;
+    out.warning = before;  // not confirmed by the certificate: the eigen-solve decides
   }
-  out.status = Status::converged;
-  if (out.condition > options.condition_warning)
-    out.warning = "closed-loop eigenvector condition number " + std::to_string(static_cast<double>(out.condition)) +
-                  ": the placed poles are sensitive to model errors";
+  detail::achieved_by_eigen_solve<Scalar>(out, a, b, poles, scale);
+  detail::judge_placement<Scalar>(out, poles, kappa, Scalar(0), false, options, scale);
   return out;
 }
 
