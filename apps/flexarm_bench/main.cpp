@@ -373,7 +373,7 @@ int main(int argc, char** argv) {
       const auto roots = find_eigenvalues(fig41, options);
       Eigen::VectorXcd lambda(2);
       lambda << roots.roots.at(0).value, roots.roots.at(1).value;
-      const auto model = build_modal_model(fig41, sensors, actuators, lambda);
+      const auto model = build_modal_model(Plant(fig41, sensors, actuators), lambda);
       cases[2].a = model.A();
       cases[2].b = model.B;
       cases[2].poles = {{-1.36, 1.36}, {-1.36, -1.36}};

@@ -11,17 +11,6 @@
 
 namespace flexarm::cli {
 
-#ifndef FLEXARM_HAVE_DESIGN_COMMAND
-int run_design(const std::vector<std::string>& /*args*/) {
-  throw invalid_argument("design: this build of flexarm_design has no design command");
-}
-#endif
-#ifndef FLEXARM_HAVE_SIZING_COMMAND
-int run_sizing(const std::vector<std::string>& /*args*/) {
-  throw invalid_argument("sizing: this build of flexarm_design has no sizing command");
-}
-#endif
-
 namespace {
 
 std::string general_usage() {

@@ -450,7 +450,7 @@ TEST_CASE("the paper's 2-state case: the Fig. 4-1 arm's modal model, one joint t
   REQUIRE(roots.roots.size() >= 2);
   Eigen::VectorXcd lambda(2);
   lambda << roots.roots[0].value, roots.roots[1].value;
-  const auto model = build_modal_model(testing::paper_arm(), testing::paper_sensors(), testing::paper_actuators(), lambda);
+  const auto model = build_modal_model(Plant(testing::paper_arm(), testing::paper_sensors(), testing::paper_actuators()), lambda);
   const std::vector<complex> poles{{-1.36, 1.36}, {-1.36, -1.36}};
   const auto r = place_poles<double>(model.A(), model.B, poles);
   INFO(r.warning);
