@@ -635,13 +635,16 @@ PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a,
     out.warning = "the modal gains overflow: the open-loop eigenvalues are too close for one input to separate them";
     return out;
   }
-  const std::vector<int> partner = conjugate_partners(poles);
-  if (is_real_matrix(a) && is_real_matrix(b) && conjugate_closed<Scalar>(partner))
+  if (is_real_matrix(a) && is_real_matrix(b) && conjugate_closed<Scalar>(conjugate_partners(poles)))
     out.K = out.K.real().template cast<C>();
   std::vector<Scalar> kappa;
   if (achieved_for_diagonal<Scalar>(out, l, PlacementMatrix<Scalar>(b), poles, mode_of_pole, scale, kappa)) {
+    // |A - b k|_F^2 = |b|^2 |k|^2 with the diagonal's |b_i k_i|^2 replaced by |l_i - b_i k_i|^2
+    Scalar closed2 = b.squaredNorm() * out.K.squaredNorm();
+    for (int i = 0; i < n; ++i) closed2 += std::norm(l(i) - b(i) * out.K(0, i)) - std::norm(b(i) * out.K(0, i));
+    using std::sqrt;
     const std::string before = out.warning;
-    judge_placement<Scalar>(out, poles, kappa, (a - b * out.K).norm(), true, options, scale);
+    judge_placement<Scalar>(out, poles, kappa, sqrt(std::max(closed2, Scalar(0))), true, options, scale);
     if (out.status == Status::converged) return out;
     out.warning = before;  // not confirmed by the certificate: the eigen-solve decides
   }
@@ -776,9 +779,11 @@ PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scala
   FLEXARM_CHECK(a.cols() == n && b.size() == n, "A, b", "A must be n x n and b of length n");
   FLEXARM_CHECK(n >= 1, "A", "needs at least one state");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
-  FLEXARM_CHECK(a.allFinite() && b.allFinite(), "A, b", "must be finite");
   for (const auto& p : poles) FLEXARM_CHECK(std::isfinite(static_cast<double>(std::abs(p))), "poles", "must be finite");
-  if (detail::is_diagonal_matrix<Scalar>(a)) return detail::place_modal_single_input<Scalar>(a, b, poles, options);
+  // a diagonal A has exact zeros off the diagonal: only its diagonal needs the finiteness check
+  const bool diagonal = detail::is_diagonal_matrix<Scalar>(a);
+  FLEXARM_CHECK((diagonal ? a.diagonal().allFinite() : a.allFinite()) && b.allFinite(), "A, b", "must be finite");
+  if (diagonal) return detail::place_modal_single_input<Scalar>(a, b, poles, options);
   return detail::place_hessenberg_single_input<Scalar>(a, b, poles, options);
 }
 
