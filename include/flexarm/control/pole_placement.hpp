@@ -33,8 +33,11 @@ struct PolePlacement {
   /// pole j): a perturbation E of A - B K (model error, rounding) moves pole j by about
   /// kappa_j |E|_2. 1 for a normal closed loop; infinite for a defective one (a repeated pole
   /// with fewer independent eigenvectors than its multiplicity, e.g. any repeated pole with one
-  /// input) or when the placement failed. (Until issue 11 this was the condition number of the
-  /// controllability matrix for one input; `ackermann` still reports that one.)
+  /// input) and when no gain was computed (uncontrollable model, rank-deficient B). Computed
+  /// from the designed eigenvectors X and X^{-1} (several inputs, general A), from the closed
+  /// form (diagonal A, one input), or from an eigen-solve where those are not available. (Until
+  /// issue 11 this was the condition number of the controllability matrix for one input;
+  /// `ackermann` still reports that one.)
   Scalar condition = std::numeric_limits<Scalar>::infinity();
   Status status = Status::failed;
   int iterations = 0;   ///< KNV sweeps (several inputs); 1 for the direct methods
