@@ -1,11 +1,25 @@
 #!/usr/bin/env bash
 # Installs what flexarm needs on a fresh Debian machine (idempotent: installs only what is missing).
+#   scripts/setup.sh        the C++ side and the Python side
+#   scripts/setup.sh cpp    the C++ side only (what scripts/run_example.sh needs: no Python at all)
 #   Debian: a C++17 compiler, CMake, Eigen 3.4, nlohmann-json, Catch2 2.13, clang + its runtime
-#           (libFuzzer and the sanitizers)
-#   PyPI:   numpy, scipy, pytest, pybind11, scikit-build-core (the Python bindings and tests)
+#           (libFuzzer and the sanitizers); for the Python side also python3-venv and python3-dev
+#   PyPI:   numpy, scipy, pytest, pybind11, scikit-build-core (the bindings and their tests),
+#           matplotlib and python-control (test dependencies: the plot and export tests), mypy
+#           (stubtest) -- always into a virtual environment, never into the system interpreter
+#           (Debian's own python3 refuses that anyway: PEP 668, EXTERNALLY-MANAGED)
+# FLEXARM_VENV is the virtual environment (default build/venv); it is made with ${PYTHON:-python3},
+# the python3 first on the PATH unless PYTHON says otherwise.
 set -euo pipefail
+cd "$(dirname "$0")/.."
+what=${1:-all}
+case "$what" in
+  all|cpp) ;;
+  *) echo "usage: scripts/setup.sh [cpp]" >&2; exit 2 ;;
+esac
 
-debs=(g++ cmake make libeigen3-dev nlohmann-json3-dev catch2 clang libclang-rt-14-dev python3-dev)
+debs=(g++ cmake make libeigen3-dev nlohmann-json3-dev catch2 clang libclang-rt-14-dev)
+[ "$what" = all ] && debs+=(python3-venv python3-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -16,14 +30,31 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
+if [ "$what" = cpp ]; then
+  echo "setup: C++ dependencies present"
+  exit 0
+fi
 
-PY=${PYTHON:-python3}
+venv=${FLEXARM_VENV:-build/venv}
+base=${PYTHON:-python3}
+# a venv whose interpreter no longer runs (its base python moved or was removed) is made anew
+if [ -e "$venv" ] && ! "$venv/bin/python" -c "import sys; assert sys.prefix != sys.base_prefix" 2>/dev/null; then
+  echo "setup: $venv is not a working virtual environment; making it anew"
+  rm -rf "$venv"
+fi
+if [ ! -e "$venv" ]; then
+  echo "setup: making the virtual environment $venv with $(command -v "$base") ($("$base" -V 2>&1))"
+  mkdir -p "$(dirname "$venv")"
+  "$base" -m venv "$venv"
+fi
+PY="$venv/bin/python"
+
 pymissing=()
-for m in numpy scipy pytest pybind11 scikit_build_core; do
+for m in numpy scipy pytest pybind11 scikit_build_core matplotlib control mypy; do
   "$PY" -c "import $m" 2>/dev/null || pymissing+=("${m//_/-}")
 done
 if [ ${#pymissing[@]} -gt 0 ]; then
-  echo "setup: installing Python packages: ${pymissing[*]}"
-  "$PY" -m pip install -q --disable-pip-version-check "${pymissing[@]}"
+  echo "setup: installing Python packages into $venv: ${pymissing[*]}"
+  PIP_REQUIRE_VIRTUALENV=1 "$PY" -m pip install -q --disable-pip-version-check "${pymissing[@]}"
 fi
-echo "setup: dependencies present"
+echo "setup: dependencies present (Python: $PY)"

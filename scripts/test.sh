@@ -3,22 +3,60 @@
 #   1. the C++ suite (Release, warnings as errors) with CTest, including the find_package consumer
 #      and the CLI tests on examples/specs and the broken-spec corpus tests/data/bad;
 #   2. the benchmark, once, in its quick mode (a smoke run: figures are printed, not judged);
-#   3. the Python package (pip install .) and its pytest suite;
-#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC; every test
-#      but the find_package consumer, which builds its own project);
+#   3. the Python package (pip install . into the virtual environment build/venv), its pytest
+#      suite (a skipped test fails the stage: FLEXARM_ALLOW_SKIPS, see tests/python/conftest.py)
+#      and mypy's stubtest on the extension's stubs;
+#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1;
+#      every test but the find_package consumer, which builds its own project);
 #   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
-#      the analysis, seeded from examples/specs and tests/data/bad.
-# FLEXARM_JOBS sets the build parallelism (default 2); FLEXARM_SKIP="python sanitize fuzz" skips
-# stages (for a quick local run; CI runs them all).
+#      the analysis, seeded from examples/specs and tests/data/bad;
+#   6. Debian's own /usr/bin/python3 first on the PATH (PEP 668, EXTERNALLY-MANAGED): setup.sh
+#      into a second venv (run in the background from the start: it is mostly downloads), the
+#      built wheel and the quick Python tests in it, and scripts/run_example.sh.
+# FLEXARM_JOBS sets the build parallelism (default 2); FLEXARM_SKIP="python sanitize fuzz
+# debian-python" skips stages (for a quick local run; CI runs them all). ccache is used when it
+# is installed. Each stage line shows the wall time so far and the CPU time (user+sys) of the
+# previous stage, which is what to compare on a busy machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${FLEXARM_JOBS:-2}
 skip=" ${FLEXARM_SKIP:-} "
 start=$(date +%s)
-stage() { echo; echo "== $1 ($(( $(date +%s) - start )) s)"; }
+cpu_seconds() {  # user+sys of this shell's finished children, in seconds
+  times | tail -n 1 | awk '{ n = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); n += p[1] * 60 + p[2] } printf "%d", n }'
+}
+last_cpu=0
+last_name=""
+stage() {
+  local now; now=$(cpu_seconds)
+  [ -n "$last_name" ] && echo "-- $last_name: $(( now - last_cpu )) s CPU"
+  last_cpu=$now; last_name=$1
+  echo; echo "== $1 ($(( $(date +%s) - start )) s)"
+}
+wants() { [[ "$skip" != *" $1 "* ]]; }
 
 ./scripts/setup.sh
-PY=${PYTHON:-python3}
+venv=${FLEXARM_VENV:-build/venv}
+PY="$venv/bin/python"
+# every Python package goes into the venv: a pip that is not in one refuses to install
+export PIP_REQUIRE_VIRTUALENV=1 PIP_DISABLE_PIP_VERSION_CHECK=1
+"$PY" -c "import sys; assert sys.prefix != sys.base_prefix, sys.prefix" ||
+  { echo "test: $PY is not a virtual environment" >&2; exit 1; }
+
+debian_pid=""
+if wants debian-python && wants python && [ -x /usr/bin/python3 ]; then
+  mkdir -p build
+  # the check of item 6 starts now: it waits on the network, not on the cores
+  (PATH=/usr/bin:$PATH FLEXARM_VENV=build/venv-debian ./scripts/setup.sh) >build/venv-debian.log 2>&1 &
+  debian_pid=$!
+fi
+
+# ccache (when installed): CMake reads CMAKE_CXX_COMPILER_LAUNCHER from the environment when it
+# configures a build tree, so the consumer project and pip's build of the extension use it too
+if command -v ccache >/dev/null && [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(pwd)}
+fi
 
 stage "C++: build (Release, -Werror)"
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXARM_WERROR=ON >/dev/null
@@ -32,26 +70,33 @@ if [ -x build/release/apps/flexarm_bench/flexarm_bench ]; then
   build/release/apps/flexarm_bench/flexarm_bench --quick
 fi
 
-if [[ "$skip" != *" python "* ]]; then
-  stage "Python: pip install . and pytest"
-  # no build isolation: setup.sh installed scikit-build-core and pybind11, nothing is fetched here
-  "$PY" -m pip install -q --disable-pip-version-check --no-build-isolation .
-  FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" "$PY" -m pytest tests/python -q
+if wants python; then
+  stage "Python: pip install . (venv $venv), pytest, stubtest"
+  # no build isolation: setup.sh installed scikit-build-core and pybind11, nothing is fetched here;
+  # -Werror as in the C++ release build
+  pyopts=(--no-build-isolation --config-settings=cmake.define.FLEXARM_WERROR=ON)
+  "$PY" -m pip install -q "${pyopts[@]}" .
+  FLEXARM_NO_SKIPS=1 FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" \
+    "$PY" -m pytest tests/python -q -rs -p no:cacheprovider
+  "$PY" -m mypy.stubtest pyflexarm._core --allowlist scripts/stubtest-allowlist.txt
 fi
 
-if [[ "$skip" != *" sanitize "* ]]; then
+if wants sanitize; then
   stage "C++: tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-  # no -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
-  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXARM_WERROR=OFF \
-    -DFLEXARM_SANITIZE=address,undefined >/dev/null
-  cmake --build build/sanitize -j "$jobs"
+  # -O1 -g1: ASan's usual level (every access still checked; line tables for the reports) at a
+  # third of the compile time of -O2 -g. Only what ctest runs: the tests and the CLI they call.
+  # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
+  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined >/dev/null
+  cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -E "consumer:"
 fi
 
-if [[ "$skip" != *" fuzz "* ]]; then
+if wants fuzz; then
   stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s)"
   CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF \
     -DFLEXARM_SANITIZE=address,undefined,fuzzer-no-link >/dev/null
   cmake --build build/fuzz -j "$jobs" --target fuzz_spec
@@ -62,5 +107,25 @@ if [[ "$skip" != *" fuzz "* ]]; then
     -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 2>&1 | tail -n 12
 fi
 
+if [ -n "$debian_pid" ]; then
+  stage "Debian's /usr/bin/python3 first on the PATH: setup.sh, the wheel in its venv, run_example.sh"
+  wait "$debian_pid" || { cat build/venv-debian.log; echo "test: setup.sh failed with Debian's python3" >&2; exit 1; }
+  tail -n 3 build/venv-debian.log
+  dpy=build/venv-debian/bin/python
+  "$dpy" -c "import sys; assert sys.prefix != sys.base_prefix and sys.base_prefix == '/usr', (sys.prefix, sys.base_prefix)"
+  # the wheel of the Python stage (its build tree is kept: nothing is compiled again) when Debian's
+  # python has the same tag; else pip builds it for that python
+  rm -rf build/wheels
+  "$PY" -m pip wheel -q --no-deps "${pyopts[@]}" -w build/wheels .
+  wheel=$(ls build/wheels/pyflexarm-*.whl)
+  if "$dpy" -m pip install -q --no-deps --force-reinstall "$wheel" 2>/dev/null; then :; else
+    "$dpy" -m pip install -q "${pyopts[@]}" .
+  fi
+  FLEXARM_NO_SKIPS=1 FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" \
+    "$dpy" -m pytest -q -p no:cacheprovider -m "not slow" tests/python/test_api.py tests/python/test_plot.py
+  PATH=/usr/bin:$PATH ./scripts/run_example.sh
+fi
+
+stage "done"
 echo
 echo "== all tests passed in $(( $(date +%s) - start )) s"

@@ -10,6 +10,47 @@ target_compile_definitions(flexarm_tests PRIVATE
   FLEXARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLEXARM_DESIGN_EXE="$<$<TARGET_EXISTS:flexarm_design>:$<TARGET_FILE:flexarm_design>>")
 flexarm_project_warnings(flexarm_tests)
+
+# Compile time. Nearly all of it is the same Eigen/flexarm templates (the SVD, the eigen-solvers,
+# the modal fit, the placement and the design loop for complex matrices) instantiated again in
+# each test file that reaches them.
+# - FLEXARM_TEST_UNITY: the files that reach the design loop's templates are compiled as one
+#   translation unit, so each of those templates is instantiated once (the group below). All
+#   test files in one unit would be cheaper still, but they share helper names in their anonymous
+#   namespaces (kPi, error_of, to_ld, ...): a unity build of them is ambiguous at best and a silent
+#   change of overload at worst. A file in the group must not declare a name that another file of
+#   the group declares too (the compiler reports a redefinition or an ambiguous call).
+# - FLEXARM_TEST_PCH: the third-party headers and the umbrella header are precompiled once and not
+#   parsed again for each test file.
+# Files that must see their own header first (a header that "compiles on its own", a file that
+# "includes nothing" else) and main.cpp (Catch2's main, CATCH_CONFIG_MAIN) get neither.
+option(FLEXARM_TEST_UNITY "Compile the C++ test files that reach the design loop as one translation unit" ON)
+option(FLEXARM_TEST_PCH "Precompiled headers for the C++ test files" ON)
+set(flexarm_alone ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+foreach(file IN LISTS FLEXARM_TEST_SOURCES)
+  file(STRINGS ${file} alone REGEX "compiles on its own|includes nothing")
+  if(alone)
+    list(APPEND flexarm_alone ${file})
+  endif()
+endforeach()
+set_source_files_properties(${flexarm_alone} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
+if(FLEXARM_TEST_UNITY)
+  set(flexarm_design_group)
+  foreach(file design/design_loop control/pole_placement modal/modal_model)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
+      list(APPEND flexarm_design_group ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
+    endif()
+  endforeach()
+  set_target_properties(flexarm_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  # files without a group are compiled one by one, as without FLEXARM_TEST_UNITY
+  set_source_files_properties(${flexarm_design_group} PROPERTIES UNITY_GROUP design)
+endif()
+if(FLEXARM_TEST_PCH)
+  target_precompile_headers(flexarm_tests PRIVATE
+    <algorithm> <cmath> <complex> <functional> <string> <vector>
+    <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SVD> <catch2/catch.hpp> <flexarm/flexarm.hpp>)
+endif()
+
 catch_discover_tests(flexarm_tests TEST_PREFIX "cpp:" PROPERTIES TIMEOUT 600)
 
 # find_package(flexarm) from an installed tree, by a separate consumer project.

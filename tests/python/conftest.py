@@ -70,3 +70,44 @@ def designed(name: str) -> tuple[fa.ArmSpec, fa.DesignResult]:
     if name not in _designs:
         _designs[name] = fa.design(spec.chain, spec.sensors, spec.actuators, spec.design)
     return spec, _designs[name]
+
+
+# --- No silent skips -------------------------------------------------------------------------
+# With FLEXARM_NO_SKIPS=1 (scripts/test.sh sets it) a skipped test fails the run: every test
+# dependency (matplotlib, python-control, scipy, the flexarm_design CLI, the shipped specs) is
+# installed or built by the test command, so a skip means something it claims to run did not run.
+# FLEXARM_ALLOW_SKIPS="text,text" lets through the skips whose test id or reason contains one of
+# the texts (for a machine that is known to lack something; say why where it is set).
+_skips: list[tuple[str, str]] = []
+
+
+def _skip_reason(report: pytest.TestReport | pytest.CollectReport) -> str:
+    longrepr = report.longrepr
+    if isinstance(longrepr, tuple) and len(longrepr) == 3:
+        return str(longrepr[2])
+    return str(longrepr)
+
+
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    if report.skipped and not hasattr(report, "wasxfail"):
+        _skips.append((report.nodeid, _skip_reason(report)))
+
+
+def pytest_collectreport(report: pytest.CollectReport) -> None:
+    if report.skipped:
+        _skips.append((report.nodeid, _skip_reason(report)))
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    if os.environ.get("FLEXARM_NO_SKIPS", "") not in ("1", "true", "yes"):
+        return
+    allowed = [a.strip() for a in os.environ.get("FLEXARM_ALLOW_SKIPS", "").split(",") if a.strip()]
+    unexpected = [(n, r) for n, r in _skips if not any(a in n or a in r for a in allowed)]
+    if unexpected:
+        reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+        lines = [f"FLEXARM_NO_SKIPS: {len(unexpected)} unexpected skip(s) (FLEXARM_ALLOW_SKIPS lets named ones through):"]
+        lines += [f"  {n}: {r}" for n, r in unexpected]
+        if reporter is not None:
+            reporter.write_line("\n".join(lines), red=True)
+        if session.exitstatus == 0:
+            session.exitstatus = 1
