@@ -4,8 +4,8 @@
 #      and the CLI tests on examples/specs and the broken-spec corpus tests/data/bad;
 #   2. the benchmark, once, in its quick mode (a smoke run: figures are printed, not judged);
 #   3. the Python package (pip install . into the virtual environment build/venv), its pytest
-#      suite (a skipped test fails the stage: FLEXARM_ALLOW_SKIPS, see tests/python/conftest.py)
-#      and mypy's stubtest on the extension's stubs;
+#      suite (a skipped test fails the stage: FLEXARM_ALLOW_SKIPS, see tests/python/conftest.py),
+#      which runs mypy's stubtest on the extension's stubs (tests/python/test_stubs.py);
 #   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1;
 #      every test but the find_package consumer, which builds its own project);
 #   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
@@ -71,14 +71,13 @@ if [ -x build/release/apps/flexarm_bench/flexarm_bench ]; then
 fi
 
 if wants python; then
-  stage "Python: pip install . (venv $venv), pytest, stubtest"
+  stage "Python: pip install . (venv $venv) and pytest (with stubtest)"
   # no build isolation: setup.sh installed scikit-build-core and pybind11, nothing is fetched here;
   # -Werror as in the C++ release build
   pyopts=(--no-build-isolation --config-settings=cmake.define.FLEXARM_WERROR=ON)
   "$PY" -m pip install -q "${pyopts[@]}" .
   FLEXARM_NO_SKIPS=1 FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" \
     "$PY" -m pytest tests/python -q -rs -p no:cacheprovider
-  "$PY" -m mypy.stubtest pyflexarm._core --allowlist scripts/stubtest-allowlist.txt
 fi
 
 if wants sanitize; then

@@ -1,86 +1,57 @@
-"""The type stubs (_core.pyi) match the extension, name for name, and every public function and
-method has a numpy-style docstring."""
+"""The type stubs (_core.pyi) match the extension (mypy's stubtest: names, signatures, defaults,
+types), and every public function and method has a numpy-style docstring."""
 
 from __future__ import annotations
 
-import ast
 import inspect
+import subprocess
+import sys
 from importlib import resources
+from pathlib import Path
 
 import pytest
 
 import pyflexarm as fa
 from pyflexarm import _core
 
-# class attributes every pybind11 class or enum has, which the stubs do not repeat
-INHERENT = {"__init__", "__eq__", "__len__", "__repr__", "__str__", "__hash__", "__doc__", "__module__"}
-ENUM_INHERENT = {"name", "value", "__members__", "__entries", "__index__", "__int__"}
-
-
-def stub_tree() -> ast.Module:
-    text = resources.files("pyflexarm").joinpath("_core.pyi").read_text()
-    return ast.parse(text)
-
-
-def stub_names() -> dict[str, set[str] | None]:
-    """Top-level public names of the stubs; for classes, the set of their public members."""
-    out: dict[str, set[str] | None] = {}
-    for node in stub_tree().body:
-        if isinstance(node, ast.ClassDef):
-            members = set()
-            for item in node.body:
-                if isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                    members.add(item.name)
-                elif isinstance(item, ast.AnnAssign) and isinstance(item.target, ast.Name):
-                    members.add(item.target.id)
-                elif isinstance(item, ast.Assign):
-                    members.update(t.id for t in item.targets if isinstance(t, ast.Name))
-            out[node.name] = members
-        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-            out[node.name] = None
-        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
-            out[node.target.id] = None
-        elif isinstance(node, ast.Assign):
-            for t in node.targets:
-                if isinstance(t, ast.Name):
-                    out[t.id] = None
-    return {k: v for k, v in out.items() if not k.startswith("_") or k == "__version__"}
-
 
 def public(name: str) -> bool:
     return not name.startswith("_")
 
 
-def runtime_members(cls: type) -> set[str]:
-    members = {n for n, _ in vars(cls).items() if public(n)}
-    if issubclass(cls, BaseException):
-        return set()
-    return members
+ALLOWLIST = Path(__file__).resolve().parents[2] / "scripts" / "stubtest-allowlist.txt"
 
 
-def test_every_public_name_has_a_stub_and_vice_versa() -> None:
-    stubs = stub_names()
-    runtime = {n for n in dir(_core) if public(n)} | {"__version__"}
-    assert sorted(runtime - set(stubs)) == [], "names of _core without a stub"
-    assert sorted(set(stubs) - runtime) == [], "stubs of names _core does not have"
+def pybind11_artifact(line: str) -> bool:
+    """Two things stubtest reports on every pybind11 class that are not stub errors: the metaclass
+    (pybind11_type; a stub cannot name it usefully), and the catch-all __init__(self, *args,
+    **kwargs) of a class without a constructor (the stub's inherited object.__init__ is the truer
+    description: calling it raises TypeError). The second is accepted only when the class really
+    has no constructor."""
+    name, _, message = line.partition(" is inconsistent, ")
+    if message == "metaclass differs":
+        return inspect.isclass(getattr(_core, name.rsplit(".", 1)[1], None))
+    if name.endswith(".__init__") and message == 'stub does not have *args parameter "args"':
+        cls = getattr(_core, name.split(".")[-2])
+        try:
+            cls()
+        except TypeError as error:
+            return "No constructor defined" in str(error)
+    return False
 
 
-def test_class_members_match_the_stubs() -> None:
-    problems = []
-    for name, members in stub_names().items():
-        obj = getattr(_core, name)
-        if not inspect.isclass(obj) or members is None:
-            continue
-        runtime = runtime_members(obj)
-        if hasattr(obj, "__members__"):  # a pybind11 enum: its values are class attributes
-            runtime -= ENUM_INHERENT
-            members = members - ENUM_INHERENT
-        members = members - INHERENT
-        if runtime - members:
-            problems.append(f"{name}: no stub for {sorted(runtime - members)}")
-        if members - runtime:
-            problems.append(f"{name}: stubs for missing {sorted(members - runtime)}")
-    assert problems == []
+def test_stubtest_finds_no_difference_between_the_stubs_and_the_extension() -> None:
+    # stubtest imports the installed pyflexarm._core and compares it with _core.pyi both ways:
+    # a runtime name or member without a stub, a stub without a runtime object, and for each
+    # function the parameters' names, kinds and defaults. The allowlist names (with the reason)
+    # the known differences; an allowlist entry that no longer matches is an error too.
+    done = subprocess.run(
+        [sys.executable, "-m", "mypy.stubtest", "pyflexarm._core", "--concise", "--allowlist", str(ALLOWLIST)],
+        capture_output=True, text=True, timeout=600)
+    lines = [l for l in done.stdout.splitlines() if l.strip()]
+    assert lines or done.returncode == 0, done.stderr
+    errors = [l for l in lines if not pybind11_artifact(l)]
+    assert errors == [], "\n".join(errors) + done.stderr
 
 
 def test_the_package_re_exports_the_core() -> None:
