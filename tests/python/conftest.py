@@ -108,7 +108,7 @@ def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
         lines = [f"FLEXARM_NO_SKIPS: {len(unexpected)} unexpected skip(s) (FLEXARM_ALLOW_SKIPS lets named ones through):"]
         lines += [f"  {n}: {r}" for n, r in unexpected]
         if reporter is not None:
-            reporter.ensure_newline()
+            reporter.write("\n")
             reporter.write_line("\n".join(lines), red=True)
         if session.exitstatus == 0:
             session.exitstatus = 1
