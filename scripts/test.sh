@@ -22,19 +22,20 @@ cd "$(dirname "$0")/.."
 jobs=${FLEXARM_JOBS:-2}
 skip=" ${FLEXARM_SKIP:-} "
 start=$(date +%s)
-cpu_seconds() {  # user+sys of this shell's finished children, in seconds
-  times | tail -n 1 | awk '{ n = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); n += p[1] * 60 + p[2] } printf "%d", n }'
-}
 last_cpu=0
 last_name=""
 stage() {
-  local now; now=$(cpu_seconds)
+  # user+sys of this shell's finished children (the builtin runs in this shell, not a subshell)
+  local now
+  times >build/.times
+  now=$(tail -n 1 build/.times | awk '{ n = 0; for (i = 1; i <= 2; i++) { split($i, p, /[ms]/); n += p[1] * 60 + p[2] } printf "%d", n }')
   [ -n "$last_name" ] && echo "-- $last_name: $(( now - last_cpu )) s CPU"
   last_cpu=$now; last_name=$1
   echo; echo "== $1 ($(( $(date +%s) - start )) s)"
 }
 wants() { [[ "$skip" != *" $1 "* ]]; }
 
+mkdir -p build
 ./scripts/setup.sh
 venv=${FLEXARM_VENV:-build/venv}
 PY="$venv/bin/python"
