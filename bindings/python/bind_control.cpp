@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Bindings of control/pole_placement.hpp: Ackermann (one input) and KNV (several).
+/// \brief Bindings of control/pole_placement.hpp: stable placement at any order (one input:
+/// modal closed form or Hessenberg eigenvectors; several: KNV), and the plain Ackermann formula.
 #include "bindings.hpp"
 #include "flexarm/control/pole_placement.hpp"
 
@@ -17,20 +18,35 @@ Options of `place_poles`.
 Parameters
 ----------
 condition_warning : float
-    Above this condition number the gains come with a warning (dimensionless; default 1e8).
+    Above this closed-loop condition number the gains come with a warning (dimensionless; default 1e8).
 max_sweeps : int
     KNV sweeps over the eigenvectors (several inputs).
 sweep_tolerance : float
-    Relative change of cond(X) below which the sweeps stop (dimensionless).
+    Relative change of |det X| over a sweep below which the sweeps stop (dimensionless; 1e-3).
+pole_tolerance : float
+    ``converged`` only when every achieved pole is within this of its request, relative to
+    max(|p|, pole_scale) (dimensionless; 1e-8).
+pole_scale : float
+    Floor of that relative error (1/time); 0: 1e-3 times the largest |p|.
 )doc")
-      .def(py::init([](double condition_warning, int max_sweeps, double sweep_tolerance) {
-             return Options{condition_warning, max_sweeps, sweep_tolerance};
+      .def(py::init([](double condition_warning, int max_sweeps, double sweep_tolerance, double pole_tolerance,
+                       double pole_scale) {
+             Options o;
+             o.condition_warning = condition_warning;
+             o.max_sweeps = max_sweeps;
+             o.sweep_tolerance = sweep_tolerance;
+             o.pole_tolerance = pole_tolerance;
+             o.pole_scale = pole_scale;
+             return o;
            }),
            arg("condition_warning") = Options{}.condition_warning, arg("max_sweeps") = Options{}.max_sweeps,
-           arg("sweep_tolerance") = Options{}.sweep_tolerance)
+           arg("sweep_tolerance") = Options{}.sweep_tolerance, arg("pole_tolerance") = Options{}.pole_tolerance,
+           arg("pole_scale") = Options{}.pole_scale)
       .def_readwrite("condition_warning", &Options::condition_warning, "condition number that triggers a warning")
       .def_readwrite("max_sweeps", &Options::max_sweeps, "KNV sweeps")
-      .def_readwrite("sweep_tolerance", &Options::sweep_tolerance, "KNV stopping tolerance");
+      .def_readwrite("sweep_tolerance", &Options::sweep_tolerance, "KNV stopping tolerance")
+      .def_readwrite("pole_tolerance", &Options::pole_tolerance, "relative error of the achieved poles for converged")
+      .def_readwrite("pole_scale", &Options::pole_scale, "floor of the relative pole error (1/time)");
 
   py::class_<Placement>(m, "PolePlacement", R"doc(
 The result of `place_poles`: gains K with ``u = -K x``, so that ``eig(A - B K)`` are the poles.
@@ -38,9 +54,14 @@ The result of `place_poles`: gains K with ``u = -K x``, so that ``eig(A - B K)``
 )doc")
       .def_readonly("K", &Placement::K, "m x n complex gain matrix (real to rounding for real data)")
       .def_readonly("condition", &Placement::condition,
-                    "one input: cond of [b, Ab, ...]; several: cond of the eigenvector matrix X (dimensionless)")
+                    "worst eigenvalue condition number of the closed loop (dimensionless; inf when unknown)")
+      .def_property_readonly(
+          "achieved_poles", [](const Placement& p) { return to_array(p.achieved_poles); },
+          "eigenvalues of A - B K, matched to the requested poles (1/time)")
+      .def_readonly("pole_error", &Placement::pole_error, "worst relative error of the achieved poles (dimensionless)")
+      .def_readonly("method", &Placement::method, "the method that computed K")
       .def_readonly("status", &Placement::status, "Status.converged unless the placement failed")
-      .def_readonly("iterations", &Placement::iterations, "KNV sweeps (1 for Ackermann)")
+      .def_readonly("iterations", &Placement::iterations, "KNV sweeps (1 for the direct methods)")
       .def_readonly("warning", &Placement::warning, "set when the result should not be trusted")
       .def("__repr__", [](const Placement& p) {
         return "PolePlacement(status=" + std::string(to_string(p.status)) + ", condition=" + repr_double(p.condition) +
@@ -55,8 +76,11 @@ The result of `place_poles`: gains K with ``u = -K x``, so that ``eig(A - B K)``
       arg("A"), arg("B"), arg("poles"), arg("options") = Options{}, py::call_guard<py::gil_scoped_release>(), R"doc(
 State-feedback pole placement (sec. 4.2): K such that ``eig(A - B K) = poles``, ``u = -K x``.
 
-One input: Ackermann's (Bass-Gura) formula. Several inputs: Kautsky-Nichols-Van Dooren robust
-eigenvector assignment (method 0). Real A, B with conjugate-closed poles give a real K (to
+One input: the closed form of a diagonal (modal) A, or eigenvectors on the controller-Hessenberg
+form, right at any order (not the controllability-matrix formula). Several inputs:
+Kautsky-Nichols-Van Dooren robust eigenvector assignment (method 0); B square directly. The
+result carries the achieved poles and their error, and is not ``converged`` beyond
+``pole_tolerance``. Real A, B with conjugate-closed poles give a real K (to
 rounding).
 
 Parameters
@@ -72,7 +96,8 @@ options : PolePlacementOptions, optional
 Returns
 -------
 PolePlacement
-    ``K`` (m x n complex), ``condition``, ``status`` and ``warning``; an uncontrollable pair gives
+    ``K`` (m x n complex), ``achieved_poles``, ``pole_error``, ``condition``, ``status`` and
+    ``warning``; an uncontrollable pair gives
     ``status == Status.failed`` with the reason in ``warning`` (not an exception).
 
 Raises
@@ -87,7 +112,8 @@ ValueError
         return place_poles_single_input<double>(a, b, poles, options);
       },
       arg("A"), arg("b"), arg("poles"), arg("options") = Options{}, py::call_guard<py::gil_scoped_release>(), R"doc(
-Ackermann's formula ``k' = e_n' P^-1 phi(A)``, ``P = [b, Ab, ..., A^(n-1) b]`` (sec. 4.2).
+One-input placement (sec. 4.2), in a numerically stable form: the modal closed form for a
+diagonal A, Hessenberg eigenvectors otherwise. `ackermann` keeps the textbook formula.
 
 Parameters
 ----------

@@ -78,8 +78,8 @@ max_fit_residual : float
       .def_readwrite("fit", &DesignSpec::fit, "FitOptions of the modal fit")
       .def_property(
           "method", [](const DesignSpec& d) { return std::string(to_string(d.method)); },
-          [](DesignSpec& d, const std::string& m) {
-            d.method = enum_from_name<DesignMethod>(m, {{"loop", DesignMethod::loop}, {"exact", DesignMethod::exact}}, "method",
+          [](DesignSpec& d, const std::string& name) {
+            d.method = enum_from_name<DesignMethod>(name, {{"loop", DesignMethod::loop}, {"exact", DesignMethod::exact}}, "method",
                                                     "design method");
           },
           "\"loop\" or \"exact\"")
