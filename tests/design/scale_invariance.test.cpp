@@ -33,12 +33,15 @@ TEST_CASE("the design in other units: same iterations, poles and gains scaled", 
     // the tolerance is relative, so the stopping rule sees the same numbers
     CHECK(a.iterations.size() == b.iterations.size());
     for (std::size_t i = 0; i < a.iterations.size() && i < b.iterations.size(); ++i)
-      // each iterate is the same computation in other units; the fit and the root search
-      // round differently, and each iteration amplifies that by the loop's sensitivity (order
-      // one to ten here): 1e-8 relative
+      // each iterate is the same computation in other units, but not yet the same numbers: the
+      // root search's residual is not dimensionless (issue 13, item 4; the [!shouldfail] case of
+      // characteristic.test.cpp), so its stopping point moves with the units. Measured: up to
+      // 2.6e-7 relative in an intermediate iterate; bounded here by the loop's own tolerance
+      // (1e-6), which is what makes the iteration counts equal
       CHECK(std::abs(b.iterations[i].true_poles.back() / f - a.iterations[i].true_poles.back()) <=
-            1e-8 * std::abs(a.iterations[i].true_poles.back()));
-    CHECK(b.position_gain / stiffness == Approx(a.position_gain).epsilon(1e-8));
-    CHECK(b.velocity_gain * f / stiffness == Approx(a.velocity_gain).epsilon(1e-8));
+            spec.tolerance * std::abs(a.iterations[i].true_poles.back()));
+    // the final gains: both runs stop within 1e-6 of the same (scaled) targets
+    CHECK(b.position_gain / stiffness == Approx(a.position_gain).epsilon(1e-5));
+    CHECK(b.velocity_gain * f / stiffness == Approx(a.velocity_gain).epsilon(1e-5));
   }
 }

@@ -64,7 +64,7 @@ TEST_CASE("a modal model with two actuators: each column of B is the residue of 
 
 TEST_CASE("the real modal form has the modal model's eigenvalues", "[modal]") {
   const Chain arm = flexarm::testing::paper_arm().with_joint_gains(1, 0.2, 0.05);
-  const auto lambda = first_roots(arm, 6);
+  const auto lambda = first_roots(arm, 4);  // two conjugate pairs, adjacent (to_real_form's input)
   const auto model = build_modal_model(two_input_plant(arm), lambda);
   const auto real = model.to_real_form();
   Eigen::EigenSolver<Eigen::MatrixXd> eig(real.A);
