@@ -128,7 +128,37 @@ options : PolePlacementOptions, optional
 Returns
 -------
 PolePlacement
-    ``K`` is 1 x n; ``condition`` is that of the controllability matrix.
+    ``K`` is 1 x n.
+
+Raises
+------
+ValueError
+    If the shapes do not match or the number of poles is not n.
+)doc");
+  m.def(
+      "ackermann",
+      [](const Eigen::MatrixXcd& a, const Eigen::VectorXcd& b, const std::vector<complex>& poles, const Options& options) {
+        return ackermann<double>(a, b, poles, options);
+      },
+      arg("A"), arg("b"), arg("poles"), arg("options") = Options{}, py::call_guard<py::gil_scoped_release>(), R"doc(
+Ackermann's formula ``k' = e_n' P^-1 phi(A)``, ``P = [b, Ab, ..., A^(n-1) b]``: the textbook
+Bass-Gura gains, for comparison. Loses accuracy past ~8 states (cond P grows exponentially);
+its result carries the achieved poles and is not ``converged`` when they are off.
+
+Parameters
+----------
+A : array_like
+    n x n system matrix (1/time).
+b : array_like
+    Input vector of length n.
+poles : sequence of complex
+    The n desired closed-loop poles (1/time).
+options : PolePlacementOptions, optional
+
+Returns
+-------
+PolePlacement
+    ``condition`` is that of the controllability matrix.
 
 Raises
 ------
