@@ -218,7 +218,7 @@ def gil_calls() -> dict[str, Callable[[], object]]:
     beam = fa.Chain([fa.Beam(1.0, 1.0, 1.0)], "clamped", "free")
     lam = fa.find_eigenvalues(chain, count=4).values()[3]
     rng = np.random.default_rng(7)
-    n, m = 120, 2  # KNV on 120 general states: tens of ms (16 states took 0.5 ms after the O(n^3) rewrite)
+    n, m = 240, 2  # KNV on 240 general states: ~60 ms (120 took 8 ms after the O(n^3) rewrite)
     a, b = rng.standard_normal((n, n)), rng.standard_normal((n, m))
     poles = np.concatenate([[complex(-1 - 0.05 * k, 1 + 0.1 * k), complex(-1 - 0.05 * k, -1 - 0.1 * k)] for k in range(n // 2)])
     spec = fa.load_spec(spec_path("case3_floppy"))
