@@ -46,12 +46,16 @@ omega > 0), 1 x 1 blocks for real eigenvalues. The form python-control and MATLA
       });
 
   py::class_<Model>(m, "ModalModel", R"doc(
-The modal state-space model ``dx/dt = Lambda x + B u, y = C x`` (eqs. 2-6).
+The modal state-space model ``dx/dt = A x + B u, y = C x`` (eqs. 2-6).
+
+A is Lambda, diagonal, except for rigid-body modes: each undamped rigid-body motion (a free
+joint, a pinned base) is a double root at s = 0 and a pair of states (amplitude, rate) with the
+Jordan block ``[[0, 1], [0, 0]]``; these pairs come first.
 
 Parameters
 ----------
 eigenvalues : array_like of complex
-    Diagonal of Lambda (1/time).
+    The eigenvalues of A, in state order (1/time).
 B : array_like of complex
     n x m input matrix.
 C : array_like of complex
@@ -60,16 +64,23 @@ fit_residual : float, optional
     Relative residual of the fit of B (dimensionless).
 sample_points : array_like of complex, optional
     Where G(s) was sampled for the fit (1/time).
+rigid_modes : int, optional
+    Rigid-body pairs at the head of the states (their eigenvalues must be 0).
 
 Notes
 -----
 Usually made by `build_modal_model`; the constructor lets other models use ``to_real_form``.
 )doc")
       .def(py::init([](const Eigen::VectorXcd& eigenvalues, const Eigen::MatrixXcd& B, const Eigen::MatrixXcd& C,
-                       double fit_residual, std::vector<complex> sample_points) {
+                       double fit_residual, std::vector<complex> sample_points, int rigid_modes) {
              FLEXARM_CHECK(B.rows() == eigenvalues.size(), "B", "needs one row per eigenvalue (" << eigenvalues.size() << ")");
              FLEXARM_CHECK(C.cols() == eigenvalues.size(), "C", "needs one column per eigenvalue (" << eigenvalues.size() << ")");
+             FLEXARM_CHECK(rigid_modes >= 0 && 2 * rigid_modes <= eigenvalues.size(), "rigid_modes",
+                           "must lie in [0, n/2], got " << rigid_modes);
+             for (int j = 0; j < 2 * rigid_modes; ++j)
+               FLEXARM_CHECK(eigenvalues(j) == complex(0), "eigenvalues", "a rigid-body pair's eigenvalues are 0 (entry " << j << ")");
              Model model;
+             model.rigid_modes = rigid_modes;
              model.eigenvalues = eigenvalues;
              model.B = B;
              model.C = C;
@@ -77,8 +88,11 @@ Usually made by `build_modal_model`; the constructor lets other models use ``to_
              model.sample_points = std::move(sample_points);
              return model;
            }),
-           arg("eigenvalues"), arg("B"), arg("C"), arg("fit_residual") = 0.0, arg("sample_points") = std::vector<complex>{})
-      .def_readonly("eigenvalues", &Model::eigenvalues, "diagonal of Lambda, 1-D complex (1/time)")
+           arg("eigenvalues"), arg("B"), arg("C"), arg("fit_residual") = 0.0, arg("sample_points") = std::vector<complex>{},
+           arg("rigid_modes") = 0)
+      .def_readonly("eigenvalues", &Model::eigenvalues, "the eigenvalues of A in state order, 1-D complex (1/time)")
+      .def_readonly("rigid_modes", &Model::rigid_modes,
+                    "rigid-body pairs (amplitude, rate) at the head of the states, each a Jordan block at 0")
       .def_readonly("B", &Model::B, "n x m complex, fitted by SVD (eq. 9)")
       .def_readonly("C", &Model::C, "p x n complex, c_ij = w_j(z_i) (eq. 4)")
       .def_readonly("fit_residual", &Model::fit_residual,
@@ -87,12 +101,12 @@ Usually made by `build_modal_model`; the constructor lets other models use ``to_
           "sample_points", [](const Model& mm) { return to_array(mm.sample_points); },
           "where the exact G(s) was sampled for the fit, 1-D complex (1/time)")
       .def("A", &Model::A, R"doc(
-Lambda as a matrix.
+A as a matrix: Lambda, with a 1 above the diagonal in each rigid-body pair.
 
 Returns
 -------
 numpy.ndarray
-    n x n complex diagonal (1/time).
+    n x n complex (1/time).
 )doc")
       .def(
           "transfer_function",

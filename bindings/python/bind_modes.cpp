@@ -119,6 +119,28 @@ ValueError
     If points_per_beam < 2.
 )doc");
 
+  m.def("mode_shapes", &mode_shapes<double>, arg("chain"), arg("lambda_"), arg("points_per_beam") = 21,
+        py::call_guard<py::gil_scoped_release>(), R"doc(
+Every independent mode shape at an eigenvalue (sec. 3.3.3: q of them where P_h has rank 4 - q).
+
+One at a simple eigenvalue; at s = 0 one per rigid-body motion (a free joint's rotation, a
+pinned base's rotation about the pin, a free-free chain's translation and rotation). The shapes
+are a basis of the null space, each normalised as `mode_shape`'s.
+
+Parameters
+----------
+chain : Chain
+    The arm.
+lambda_ : complex
+    The eigenvalue (1/time).
+points_per_beam : int, optional
+    Equally spaced samples along each beam, ends included (>= 2; default 21).
+
+Returns
+-------
+list of ModeShape
+)doc");
+
   static const char* const mode_outputs_doc = R"doc(
 The sensors' values in the normalised mode at an eigenvalue: ``c_ij = w_j(z_i)`` of eq. (4).
 

@@ -28,9 +28,10 @@ bool any_contains(const std::vector<std::string>& lines, const std::string& part
   return false;
 }
 
-/// An arm with an elbow mass and a tip mass (and inertias) on a soft actuated joint.
+/// An arm with an elbow mass and a tip mass (and inertias) on a free actuated joint (k = 0: the
+/// loop starts from the rigid-body pair at s = 0).
 Plant massive_plant() {
-  const Chain arm({Beam{0.6, 1.0, 1.0}, PointMass{0.2, 0.002}, RotaryJoint{1e-6, 0.0, 0.0, 0.0, true}, Beam{0.4, 0.8, 0.7},
+  const Chain arm({Beam{0.6, 1.0, 1.0}, PointMass{0.2, 0.002}, RotaryJoint{0.0, 0.0, 0.0, 0.0, true}, Beam{0.4, 0.8, 0.7},
                    PointMass{0.3, 0.004}},
                   Boundary::clamped, Boundary::free);
   return Plant(arm, {{SensorKind::joint_angle, 2, 0.0, "angle"}, {SensorKind::joint_rate, 2, 0.0, "rate"}},
@@ -136,7 +137,7 @@ TEST_CASE("the exact method is a design of its own, judged the same way", "[desi
 TEST_CASE("property: the loop finds every design the exact solution shows feasible, and claims none that is not",
           "[design][exact][property]") {
   // issue 11's acceptance grid: damping 0.2 to 0.9, |s| 0.5 to 4, on the paper's arm and on an
-  // arm with elbow and tip masses. The exact gains are the independent truth: where their closed
+  // arm with elbow and tip masses and a free joint. The exact gains are the independent truth: where their closed
   // loop meets the specification (certified, stable, targets dominant), the loop must meet it
   // too with the same gains (1e-5: the loop stops within 1e-6 of the poles); where it does not,
   // the loop must not claim success.

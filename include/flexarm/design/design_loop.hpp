@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -127,6 +128,44 @@ std::vector<Complex<Scalar>> check_design(const BasicPlant<Scalar>& plant, const
   FLEXARM_CHECK(spec.max_fit_residual > Scalar(0), "design/max_fit_residual", "must be positive");
   FLEXARM_CHECK(spec.stability_margin >= Scalar(0), "design/stability_margin", "must not be negative");
   return targets;
+}
+
+/// An actuator moves a mode when its participation (ModeReadings) exceeds this: rounding
+/// leaves ~1e-15 where it does no work at all, and an actuator merely close to a node of the
+/// mode stays far above (a safety margin, not an accuracy goal).
+template <class Scalar>
+constexpr Scalar kParticipationTolerance = Scalar(1e-8);
+
+/// Before any iteration: every modelled mode must be movable by the actuators (the rank of
+/// their participation, for repeated modes), or no gain can place it; throws naming the mode.
+template <class Scalar>
+void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled) {
+  using std::abs;
+  for (std::size_t k = 0; k < modelled.size(); ++k) {
+    const Complex<Scalar> l = modelled[k];
+    if (l.imag() < Scalar(0) || (k > 0 && l == modelled[k - 1])) continue;  // checked with its conjugate or its twin
+    const auto readings = mode_readings(plant, l);
+    const int shapes = static_cast<int>(readings.participation.cols());
+    Eigen::JacobiSVD<ComplexMatrix<Scalar>> svd(readings.participation);
+    int rank = 0;
+    for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > kParticipationTolerance<Scalar>;
+    if (rank == shapes) continue;
+    std::ostringstream why;
+    why << "modelled mode " << k + 1 << " (s = " << l.real() << (l.imag() < 0 ? " - " : " + ") << abs(l.imag()) << "i";
+    if (l == Complex<Scalar>(0)) why << ", " << (shapes == 1 ? "a rigid-body motion" : "rigid-body motions");
+    why << ") cannot be moved by the actuators: ";
+    if (shapes > 1) why << (shapes - rank) << " of the " << shapes << " independent motions there are beyond their reach";
+    else {
+      why << "none does work on it (";
+      for (int a = 0; a < plant.inputs(); ++a) {
+        const auto& act = plant.actuators()[static_cast<std::size_t>(a)];
+        why << (a ? "; " : "") << to_string(act.kind) << " at element " << act.element
+            << (act.kind == ActuatorKind::joint_torque ? ": the joint does not turn in this mode" : ": the point does not move in this mode");
+      }
+      why << ")";
+    }
+    throw invalid_argument("actuators: " + why.str());
+  }
 }
 
 /// max over targets of |pole - target| (absolute and relative to |target|).
@@ -266,6 +305,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
     it0.true_poles.push_back(true_roots.roots[static_cast<std::size_t>(k)].value);
   FLEXARM_CHECK(static_cast<int>(it0.true_poles.size()) == spec.model_order, "design/model_order",
                 "the chain has fewer than " << spec.model_order << " eigenvalues");
+  detail::check_controllable(plant, it0.true_poles);
   it0.position_gain = kp;
   it0.velocity_gain = kv;
   std::tie(it0.error, it0.relative_error) = detail::target_error(detail::track(true_roots.roots, result.targets), result.targets);

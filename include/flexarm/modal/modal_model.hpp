@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/chain/characteristic.hpp"
 #include "flexarm/modal/fit_options.hpp"
 #include "flexarm/modes/mode_shape.hpp"
 #include "flexarm/plant/plant.hpp"
 #include "flexarm/response/transfer_function.hpp"
+#include "flexarm/roots/argument_principle.hpp"
 #include "flexarm/roots/root_order.hpp"
+#include "flexarm/roots/search.hpp"
 
 namespace flexarm {
 
@@ -26,18 +29,32 @@ struct RealModalModel {
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> A, B, C;
 };
 
-/// dx/dt = Lambda x + B u, y = C x (eqs. 2-6), x the modal coordinates.
+/// dx/dt = A x + B u, y = C x (eqs. 2-6), x the modal coordinates: A = Lambda, diagonal, except
+/// for rigid-body modes (below).
+///
+/// Rigid-body modes: an undamped chain that can move without deforming (a free joint, a pinned
+/// base, a free-free chain) has a double root at s = 0 per rigid-body motion, with one mode
+/// shape each. Each such motion is a pair of states, its amplitude q and rate dq/dt, with the
+/// Jordan block [0 1; 0 0] in A: the first 2 * rigid_modes eigenvalues are these zeros, and C
+/// reads displacements from q and rates from dq/dt.
 template <class Scalar>
 struct ModalModel {
-  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> eigenvalues;  ///< diagonal of Lambda
+  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> eigenvalues;  ///< the eigenvalues of A, in state order
   ComplexMatrix<Scalar> B;                                          ///< n x m, fitted (eq. 9)
   ComplexMatrix<Scalar> C;                                          ///< p x n, c_ij = w_j(z_i) (eq. 4)
+  /// Rigid-body pairs (q, dq/dt) at the head of the states: states 2k, 2k+1 for k < rigid_modes.
+  int rigid_modes = 0;
   /// ||X b - g|| / ||g|| over all actuators: what the n modes cannot explain of the exact G(s)
   /// at the sample points (the residual modes' contribution).
   Scalar fit_residual = 0;
   std::vector<Complex<Scalar>> sample_points;
 
-  ComplexMatrix<Scalar> A() const { return eigenvalues.asDiagonal(); }
+  /// Lambda, with a 1 above the diagonal in each rigid-body pair.
+  ComplexMatrix<Scalar> A() const {
+    ComplexMatrix<Scalar> a = eigenvalues.asDiagonal();
+    for (int k = 0; k < rigid_modes; ++k) a(2 * k, 2 * k + 1) = Complex<Scalar>(1);
+    return a;
+  }
 
   /// 2-norm condition number of C (infinite when C is rank deficient): how well the sensors
   /// observe the modelled modes, and the error gain of the output gains K C^+.
@@ -48,8 +65,18 @@ struct ModalModel {
                                                           : std::numeric_limits<Scalar>::infinity();
   }
 
-  /// G_n(s) = C (sI - Lambda)^{-1} B, eq. (5).
+  /// (sI - A)^{-1} X for the block-diagonal A: 1/(s - lambda) per state, and per rigid-body
+  /// pair [1/s, 1/s^2; 0, 1/s].
+  ComplexMatrix<Scalar> resolvent_times(const Complex<Scalar>& s, const ComplexMatrix<Scalar>& x) const {
+    ComplexMatrix<Scalar> y(x.rows(), x.cols());
+    for (int j = 0; j < eigenvalues.size(); ++j) y.row(j) = x.row(j) / (s - eigenvalues(j));
+    for (int k = 0; k < rigid_modes; ++k) y.row(2 * k) += x.row(2 * k + 1) / (s * s);
+    return y;
+  }
+
+  /// G_n(s) = C (sI - A)^{-1} B, eq. (5).
   ComplexMatrix<Scalar> transfer_function(const Complex<Scalar>& s) const {
+    if (rigid_modes > 0) return C * resolvent_times(s, B);
     Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> d = (s - eigenvalues.array()).inverse().matrix();
     return C * d.asDiagonal() * B;
   }
@@ -91,12 +118,70 @@ namespace detail {
 /// enough to step off an eigenvalue that a wandering design run put on the circle.
 constexpr int kMaxFitPointTurns = 8;
 
+/// How many of the eigenvalues are exactly 0 at the head of the list (find_eigenvalues returns
+/// the roots at the origin exactly, first); throws if a zero comes later.
+template <class Scalar>
+int leading_zeros(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& eigenvalues) {
+  int zeros = 0;
+  while (zeros < eigenvalues.size() && eigenvalues(zeros) == Complex<Scalar>(0)) ++zeros;
+  for (int j = zeros; j < eigenvalues.size(); ++j)
+    FLEXARM_CHECK(eigenvalues(j) != Complex<Scalar>(0), "eigenvalues",
+                  "the roots at s = 0 must come first, as find_eigenvalues orders them (a zero at position " << j << ")");
+  return zeros;
+}
+
+/// The frequency of the chain's first elastic modes in order of magnitude: (pi / sum L (mu/EI)^(1/4))^2,
+/// where beam modes come once per pi of total beta (1 for a chain without beams).
+template <class Scalar>
+Scalar frequency_scale(const BasicChain<Scalar>& chain) {
+  const Scalar g = beta_growth(chain), pi = Scalar(3.14159265358979323846264338327950288L);
+  return g > Scalar(0) ? (pi / g) * (pi / g) : Scalar(1);
+}
+
+/// Roots of D(s) at s = 0 with multiplicity: the argument principle on a circle far inside the
+/// nearest elastic root (1e-7 of the frequency scale, as the search takes it).
+template <class Scalar>
+int zero_multiplicity(const BasicChain<Scalar>& chain) {
+  const auto d = [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).value; };
+  const auto count = count_roots_in_disc<Scalar>(d, Complex<Scalar>(0), Scalar(1e-7) * frequency_scale(chain) / Scalar(4), true);
+  FLEXARM_CHECK(count.reliable, "eigenvalues", "the roots at s = 0 could not be counted (a root on the counting circle)");
+  return count.count;
+}
+
+/// C and the structure of the states for the `zeros` roots at s = 0: with q independent mode
+/// shapes there, 2q roots are q undamped rigid-body motions (pairs q, dq/dt: C reads
+/// displacements from q, rates from dq/dt), q roots are q damped ones (a free joint with a
+/// damper: the angle settles, simple poles; rates read 0).
+template <class Scalar>
+void rigid_body_states(const BasicPlant<Scalar>& plant, int zeros, ModalModel<Scalar>& model) {
+  const int multiplicity = zero_multiplicity(plant.chain());
+  const auto at_zero = mode_readings(plant, Complex<Scalar>(0));
+  const int shapes = static_cast<int>(at_zero.outputs.cols());
+  FLEXARM_CHECK(zeros == multiplicity, "eigenvalues",
+                "the chain has " << multiplicity << " roots at s = 0 (" << shapes << " rigid-body motion" << (shapes == 1 ? "" : "s")
+                                 << "); a modal model takes all of them, not " << zeros);
+  if (multiplicity == 2 * shapes) {
+    model.rigid_modes = shapes;
+    for (int q = 0; q < shapes; ++q) {
+      model.C.col(2 * q) = at_zero.outputs.col(q);  // displacements; a rate reads 0 * angle
+      model.C.col(2 * q + 1) = at_zero.displacements.col(q) - at_zero.outputs.col(q);  // rates only
+    }
+    return;
+  }
+  FLEXARM_CHECK(multiplicity == shapes, "eigenvalues",
+                multiplicity << " roots at s = 0 with " << shapes
+                             << " independent mode shapes: neither undamped rigid-body pairs (2 roots each) nor damped ones (1 each)");
+  model.C.leftCols(shapes) = at_zero.outputs;
+}
+
 /// Sample points on a circle of radius offset * max(|lambda|, floor) around each eigenvalue,
 /// at angles (k + 1/2) 2 pi / K, so that points around conjugate eigenvalues are conjugate
 /// and none lies on the real axis for real lambda (points never coincide with lambda itself).
+/// Around lambda = 0 the radius is offset * max(zero_scale, floor), zero_scale a frequency of
+/// the chain (its first elastic mode's order of magnitude).
 template <class Scalar>
 std::vector<Complex<Scalar>> fit_sample_points(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& lambdas,
-                                               const BasicFitOptions<Scalar>& fit) {
+                                               const BasicFitOptions<Scalar>& fit, Scalar zero_scale = Scalar(1)) {
   using std::abs;
   using std::cos;
   using std::sin;
@@ -105,12 +190,17 @@ std::vector<Complex<Scalar>> fit_sample_points(const Eigen::Matrix<Complex<Scala
   for (int j = 0; j < lambdas.size(); ++j) floor = std::max(floor, abs(lambdas(j)));
   floor *= Scalar(1e-3);
   std::vector<Complex<Scalar>> points;
+  int zeros = 0;
   for (int j = 0; j < lambdas.size(); ++j) {
     const Complex<Scalar> l = lambdas(j);
-    const Scalar radius = fit.offset * std::max(abs(l), floor);
+    // around s = 0 (rigid-body modes) the circle takes the chain's own frequency scale
+    const Scalar radius = fit.offset * (l == Complex<Scalar>(0) ? std::max(zero_scale, floor) : std::max(abs(l), floor));
+    // every other root at 0 turns its points by half a step: a rigid-body pair samples the
+    // circle at 2K distinct points, not K twice
+    const Scalar turn = l == Complex<Scalar>(0) && zeros++ % 2 == 1 ? Scalar(0.5) : Scalar(0);
     for (int k = 0; k < fit.points_per_eigenvalue; ++k) {
       // mirror the angles for the lower member of a pair so that the set is conjugate-symmetric
-      Scalar angle = (Scalar(k) + Scalar(0.5)) * Scalar(2) * pi / Scalar(fit.points_per_eigenvalue);
+      Scalar angle = (Scalar(k) + Scalar(0.5) + turn) * Scalar(2) * pi / Scalar(fit.points_per_eigenvalue);
       if (l.imag() < 0) angle = -angle;
       points.push_back(l + radius * Complex<Scalar>(cos(angle), sin(angle)));
     }
@@ -146,8 +236,10 @@ ModalModel<Scalar> build_modal_model(const BasicPlant<Scalar>& plant,
   ModalModel<Scalar> model;
   model.eigenvalues = eigenvalues;
   model.C.resize(p, n);
-  for (int j = 0; j < n; ++j) model.C.col(j) = mode_outputs(plant, eigenvalues(j));
-  model.sample_points = detail::fit_sample_points(eigenvalues, fit);
+  const int zeros = detail::leading_zeros(eigenvalues);
+  for (int j = zeros; j < n; ++j) model.C.col(j) = mode_outputs(plant, eigenvalues(j));
+  if (zeros > 0) detail::rigid_body_states(plant, zeros, model);
+  model.sample_points = detail::fit_sample_points(eigenvalues, fit, detail::frequency_scale(plant.chain()));
   const int r = static_cast<int>(model.sample_points.size());
   ComplexMatrix<Scalar> x(p * r, n), g(p * r, m);
   for (int k = 0; k < r; ++k) {
@@ -163,7 +255,10 @@ ModalModel<Scalar> build_modal_model(const BasicPlant<Scalar>& plant,
     if (!gk) throw pole_error("fit: every turn of the sample point about eigenvalue " + std::to_string(k / fit.points_per_eigenvalue) +
                               " met an eigenvalue of the chain");
     g.middleRows(k * p, p) = *gk;
+    // row block k of X is C (sI - A)^{-1}: C_j / (s - lambda_j), and for a rigid-body pair's
+    // rate state C_q / s^2 + C_v / s
     for (int j = 0; j < n; ++j) x.block(k * p, j, p, 1) = model.C.col(j) / (s - eigenvalues(j));
+    for (int q = 0; q < model.rigid_modes; ++q) x.block(k * p, 2 * q + 1, p, 1) += model.C.col(2 * q) / (s * s);
   }
   Eigen::BDCSVD<ComplexMatrix<Scalar>> svd(x, Eigen::ComputeThinU | Eigen::ComputeThinV);
   model.B = svd.solve(g);

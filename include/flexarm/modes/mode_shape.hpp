@@ -89,19 +89,16 @@ void normalize_mode(const BlockSystem<Scalar>& sys, Eigen::Matrix<Complex<Scalar
 
 }  // namespace detail
 
-/// The mode shape at eigenvalue `lambda`, sampled at `points_per_beam` equally spaced points
-/// along each beam (ends included) and at both sides of every other element.
+namespace detail {
+
+/// Samples the normalised null vector x of the block system (see mode_shape).
 template <class Scalar>
-ModeShape<Scalar> mode_shape(const BasicChain<Scalar>& chain, const Complex<Scalar>& lambda, int points_per_beam = 21) {
-  using std::abs;
-  FLEXARM_CHECK(points_per_beam >= 2, "points_per_beam", "must be at least 2");
-  detail::BlockSystem<Scalar> sys(chain, lambda);
+ModeShape<Scalar> sample_mode(const BasicChain<Scalar>& chain, const BlockSystem<Scalar>& sys,
+                              const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& x, const Complex<Scalar>& lambda,
+                              int points_per_beam, Scalar residual) {
   ModeShape<Scalar> out;
   out.eigenvalue = lambda;
-  auto x = detail::null_vector<Scalar>(sys, out.residual);
-
-  detail::normalize_mode(sys, x);
-
+  out.residual = residual;
   // samples: propagate from the nearest node at or before each point inside the beam; the
   // block mesh cuts beams into |beta| <= 1.5 spans, so these short products are accurate
   const auto& nodes = sys.nodes();
@@ -133,6 +130,104 @@ ModeShape<Scalar> mode_shape(const BasicChain<Scalar>& chain, const Complex<Scal
   return out;
 }
 
+/// A singular value of the equilibrated block system counts as zero below this fraction of the
+/// largest (a safety margin: at an eigenvalue the search returns, the null directions sit at
+/// ~1e-15 and the others, for a pair of distinct roots even 1e-6 apart, well above 1e-10).
+template <class Scalar>
+constexpr Scalar kNullityTolerance = Scalar(1e-10);
+
+/// Independent null vectors of the block system at its s (the rank-q step of sec. 3.3.3:
+/// where P_h has rank 4 - q, q independent mode shapes exist, e.g. translation and rotation of a
+/// free-free chain at s = 0). From the SVD of A(s) equilibrated by powers of two, rows then
+/// columns (exact, and it removes the units of the states and equations from the rank); at
+/// least one vector, the smallest singular direction. Each is normalised as ModeShape;
+/// `residuals` receives |A x| / (|A|_F |x|) of each.
+template <class Scalar>
+Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> null_space(const BlockSystem<Scalar>& sys,
+                                                                          std::vector<Scalar>& residuals) {
+  using std::abs;
+  using std::frexp;
+  using std::ldexp;
+  using Matrix = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
+  Matrix a = sys.matrix();
+  const int n = static_cast<int>(a.cols());
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> column_scale = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Ones(n);
+  const auto power_of_two_below = [](Scalar v) {
+    int e = 0;
+    frexp(v, &e);
+    return ldexp(Scalar(1), -e);  // 1/2 <= v * result < 1
+  };
+  for (int i = 0; i < a.rows(); ++i) {
+    const Scalar big = a.row(i).cwiseAbs().maxCoeff();
+    if (big > Scalar(0)) a.row(i) *= power_of_two_below(big);
+  }
+  for (int j = 0; j < n; ++j) {
+    const Scalar big = a.col(j).cwiseAbs().maxCoeff();
+    if (big > Scalar(0)) {
+      column_scale(j) = power_of_two_below(big);
+      a.col(j) *= column_scale(j);
+    }
+  }
+  Eigen::JacobiSVD<Matrix> svd(a, Eigen::ComputeFullV);
+  const auto& sv = svd.singularValues();
+  int q = 1;
+  while (q < n && sv(n - 1 - q) <= kNullityTolerance<Scalar> * sv(0)) ++q;
+  Matrix x(n, q);
+  residuals.assign(static_cast<std::size_t>(q), Scalar(0));
+  const Scalar norm = sys.frobenius_norm();
+  for (int j = 0; j < q; ++j) {
+    Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> v = column_scale.asDiagonal() * svd.matrixV().col(n - 1 - j);
+    normalize_mode(sys, v);
+    residuals[static_cast<std::size_t>(j)] = sys.multiply(v).norm() / (norm * v.norm());
+    x.col(j) = v;
+  }
+  return x;
+}
+
+}  // namespace detail
+
+/// The mode shape at eigenvalue `lambda`, sampled at `points_per_beam` equally spaced points
+/// along each beam (ends included) and at both sides of every other element.
+/// At a repeated eigenvalue with several independent shapes this is one of them; mode_shapes
+/// gives them all.
+template <class Scalar>
+ModeShape<Scalar> mode_shape(const BasicChain<Scalar>& chain, const Complex<Scalar>& lambda, int points_per_beam = 21) {
+  FLEXARM_CHECK(points_per_beam >= 2, "points_per_beam", "must be at least 2");
+  detail::BlockSystem<Scalar> sys(chain, lambda);
+  Scalar residual = 0;
+  auto x = detail::null_vector<Scalar>(sys, residual);
+  detail::normalize_mode(sys, x);
+  return detail::sample_mode(chain, sys, x, lambda, points_per_beam, residual);
+}
+
+/// \brief Every independent mode shape at `lambda` (sec. 3.3.3: q of them where P_h(lambda) has
+/// rank 4 - q), each normalised and sampled as mode_shape.
+///
+/// One shape at a simple eigenvalue; at s = 0 one per rigid-body motion the chain allows (a free
+/// joint: its rotation; a pinned base: the rotation about the pin; a free-free chain:
+/// translation and rotation). The set is a basis of the null space (from an SVD), not a
+/// particular one: any other basis is a combination of these.
+/// \param chain the chain
+/// \param lambda an eigenvalue (1/time)
+/// \param points_per_beam samples along each beam, ends included
+/// \return q >= 1 shapes, each with its residual |A x| / (|A| |x|)
+/// \code
+/// const auto shapes = mode_shapes(free_free_chain, Complex<double>(0));  // translation, rotation
+/// \endcode
+template <class Scalar>
+std::vector<ModeShape<Scalar>> mode_shapes(const BasicChain<Scalar>& chain, const Complex<Scalar>& lambda,
+                                           int points_per_beam = 21) {
+  FLEXARM_CHECK(points_per_beam >= 2, "points_per_beam", "must be at least 2");
+  detail::BlockSystem<Scalar> sys(chain, lambda);
+  std::vector<Scalar> residuals;
+  const auto x = detail::null_space(sys, residuals);
+  std::vector<ModeShape<Scalar>> out;
+  for (int j = 0; j < x.cols(); ++j)
+    out.push_back(detail::sample_mode<Scalar>(chain, sys, x.col(j), lambda, points_per_beam,
+                                              residuals[static_cast<std::size_t>(j)]));
+  return out;
+}
+
 /// \brief The readings of the plant's sensors in the normalised mode at `lambda` (sec. 3.3.3).
 ///
 /// c_ij = w_j(z_i) of eq. (4): column j of the modal model's C. A rate sensor reads lambda
@@ -152,6 +247,70 @@ Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> mode_outputs(const BasicPlant<
   Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> c(plant.outputs());
   for (int i = 0; i < plant.outputs(); ++i) c(i) = detail::output(sys, plant.sensors()[static_cast<std::size_t>(i)], x);
   return c;
+}
+
+/// What the plant's ports read in the independent modes at one eigenvalue (mode_readings).
+template <class Scalar>
+struct ModeReadings {
+  /// p x q: the sensors' readings of each mode, as mode_outputs (a rate sensor reads lambda
+  /// times its angle).
+  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> outputs;
+  /// p x q: the same, but each rate sensor reads the displacement it differentiates (a joint
+  /// rate reads the joint angle): the column of C for the rate state of a rigid-body pair.
+  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> displacements;
+  /// m x q: how much each actuator moves each mode, relative: the joint angle over the mode's
+  /// largest |psi| under a joint torque, the deflection at the point over the largest |w| under
+  /// a point force (0 where the mode has no slope or no deflection at all; signed, so that the
+  /// rank of the matrix says which combinations of repeated modes the actuators can move). The chain's
+  /// equations are symmetric, so an actuator's column of B for the mode is proportional to this
+  /// collocated reading: 0 means the actuator does no work on the mode and cannot move it.
+  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> participation;
+  std::vector<Scalar> residuals;  ///< |A x| / (|A| |x|) of each mode's null vector
+};
+
+namespace detail {
+/// The displacement a sensor kind differentiates (itself for a displacement kind).
+inline SensorKind displacement_kind(SensorKind kind) { return kind == SensorKind::joint_rate ? SensorKind::joint_angle : kind; }
+}  // namespace detail
+
+/// \brief The readings of the plant's sensors and the participation of its actuators in every
+/// independent mode at `lambda` (mode_shapes' basis; one mode at a simple eigenvalue).
+/// \param plant the chain with its p sensors and m actuators
+/// \param lambda an eigenvalue of the chain (1/time)
+/// \return see ModeReadings
+template <class Scalar>
+ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Complex<Scalar>& lambda) {
+  using std::abs;
+  const auto sys = detail::block_system(plant, lambda, /*with_loads=*/true);
+  ModeReadings<Scalar> out;
+  const auto x = detail::null_space(sys, out.residuals);
+  const int q = static_cast<int>(x.cols()), p = plant.outputs(), m = plant.inputs();
+  out.outputs.resize(p, q);
+  out.displacements.resize(p, q);
+  out.participation.resize(m, q);
+  const auto& nodes = sys.nodes();
+  for (int j = 0; j < q; ++j) {
+    const typename detail::BlockSystem<Scalar>::Vector v = x.col(j);
+    for (int i = 0; i < p; ++i) {
+      auto sensor = plant.sensors()[static_cast<std::size_t>(i)];
+      out.outputs(i, j) = detail::output(sys, sensor, v);
+      sensor.kind = detail::displacement_kind(sensor.kind);
+      out.displacements(i, j) = detail::output(sys, sensor, v);
+    }
+    Scalar largest_w = 0, largest_psi = 0;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      largest_w = std::max(largest_w, abs(v(4 * static_cast<int>(n) + kMinusW)));
+      largest_psi = std::max(largest_psi, abs(v(4 * static_cast<int>(n) + kPsi)));
+    }
+    for (int a = 0; a < m; ++a) {
+      const auto& act = plant.actuators()[static_cast<std::size_t>(a)];
+      const bool torque = act.kind == ActuatorKind::joint_torque;
+      const Complex<Scalar> reading = torque ? sys.joint_angle(act.element, v) : sys.state_at(act.element, act.position, kMinusW, v);
+      const Scalar scale = torque ? largest_psi : largest_w;
+      out.participation(a, j) = scale > Scalar(0) ? reading / scale : Complex<Scalar>(0);
+    }
+  }
+  return out;
 }
 
 }  // namespace flexarm

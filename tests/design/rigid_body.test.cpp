@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+// Rigid-body modes in the modal model and the design loop (issue 11 item 3): a free actuated
+// joint (k = 0), a damped free joint, a pinned base. The truths: the outer link's inertia about
+// the hinge (the rigid-body residue of G), the rigid-body closed form of the first gains, the
+// exact one-joint solution, and the paper's arm with its small spring.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "flexarm/design/design_loop.hpp"
+#include "flexarm/response/transfer_function.hpp"
+
+using namespace flexarm;
+using Catch::Matchers::Contains;
+
+namespace {
+
+/// The Fig. 4-1 arm (two unit links) with the joint's stiffness and damping given.
+Plant fig41(double stiffness, double damping = 0.0, Boundary base = Boundary::clamped) {
+  const Chain arm({Beam{0.5, 1.0, 1.0}, RotaryJoint{stiffness, damping, 0.0, 0.0, true}, Beam{0.5, 1.0, 1.0}}, base, Boundary::free);
+  return Plant(arm, {{SensorKind::joint_angle, 1, 0.0, "angle"}, {SensorKind::joint_rate, 1, 0.0, "rate"}},
+               {{ActuatorKind::joint_torque, 1, 0.0, "torque"}});
+}
+
+DesignSpec case2() {
+  DesignSpec spec;
+  spec.targets = {{-1.36, 1.36}};
+  spec.tolerance = 1e-6;
+  return spec;
+}
+
+// The outer link (length 0.5, mu 1) turning about the hinge: J = mu L^3 / 3.
+constexpr double kOuterInertia = 0.125 / 3.0;
+
+}  // namespace
+
+TEST_CASE("a free joint's double root at 0 becomes a rigid-body pair with the hinge inertia as its residue", "[modal][rigid]") {
+  const Plant plant = fig41(0.0);
+  RootSearchOptions<double> search;
+  search.count = 4;
+  const auto roots = find_eigenvalues(plant.chain(), search);
+  REQUIRE(roots.certified);
+  REQUIRE(roots.roots[0].value == complex(0));
+  REQUIRE(roots.roots[1].value == complex(0));
+  Eigen::VectorXcd lambda(2);
+  lambda << complex(0), complex(0);
+  const auto model = build_modal_model(plant, lambda);
+  REQUIRE(model.rigid_modes == 1);
+  const Eigen::MatrixXcd a = model.A();
+  CHECK(a(0, 1) == complex(1));
+  CHECK(a(1, 0) == complex(0));
+  // C: the angle reads the amplitude, the rate reads the rate; the normalised shape has tip
+  // deflection 1 = 0.5 theta, so theta = 2 (to rounding of the null vector)
+  CHECK(std::abs(std::abs(model.C(0, 0)) - 2.0) < 1e-13);
+  CHECK(model.C(0, 1) == complex(0));
+  CHECK(model.C(1, 0) == complex(0));
+  CHECK(std::abs(model.C(1, 1) - model.C(0, 0)) < 1e-13);
+  // theta / tau -> 1 / (J s^2) as s -> 0: C_q B_v is the residue 1/J. The points on the circle
+  // (radius 1e-3 of the frequency scale, pi^2) are equally spaced, so the elastic modes'
+  // smooth remainder G_e(s) = G_e(0) + O(s^2) aliases into neither 1/s nor 1/s^2 (8 points):
+  // what is left is rounding amplified by the fit's conditioning, measured 1e-11
+  const complex residue = model.C(0, 0) * model.B(1, 0);
+  CHECK(std::abs(residue - 1.0 / kOuterInertia) < 1e-9 * (1.0 / kOuterInertia));
+  CHECK(std::abs(model.C(0, 0) * model.B(0, 0)) < 1e-9 / kOuterInertia);  // no 1/s term: nothing dissipates
+  // and the exact G agrees: s^2 theta/tau at s = 1e-4 i is 1/J + O(s^2)
+  const complex s(0, 1e-4);
+  const complex exact = s * s * transfer_function(plant, s)(0, 0);
+  CHECK(std::abs(exact - 1.0 / kOuterInertia) < 1e-6 / kOuterInertia);
+  const complex modelled = s * s * model.transfer_function(s)(0, 0);
+  CHECK(std::abs(modelled - exact) < 1e-6 / kOuterInertia);
+  // the real form is the same Jordan block
+  const auto real = model.to_real_form();
+  CHECK(real.A(0, 1) == 1.0);
+  CHECK(real.A(0, 0) == 0.0);
+}
+
+TEST_CASE("case 2 with a free joint designs to the same total stiffness and damping as with the paper's spring", "[design][rigid]") {
+  const auto free = design(fig41(0.0), case2());
+  const auto paper = design(fig41(1e-6), case2());
+  REQUIRE(free.status == Status::converged);
+  REQUIRE(paper.status == Status::converged);
+  CHECK(free.specification_met);
+  CHECK(free.iterations.size() == paper.iterations.size());  // 5 iterations, as Table 4-2
+  // the characteristic function depends on k + kp alone: the designs meet the same targets to
+  // the loop's tolerance (1e-6), so the totals agree to it times the gains' sensitivity
+  // (measured 3e-11)
+  const double total_free = free.position_gain, total_paper = 1e-6 + paper.position_gain;
+  CHECK(std::abs(total_free - total_paper) < 1e-5 * total_paper);
+  CHECK(std::abs(free.velocity_gain - paper.velocity_gain) < 1e-5 * paper.velocity_gain);
+  // the exact one-joint solution is the independent route
+  REQUIRE(free.exact.has_value());
+  REQUIRE(free.exact->gains.status == Status::converged);
+  CHECK(std::abs(free.position_gain - free.exact->gains.position_gain) < 1e-5 * total_free);
+  CHECK(std::abs(free.velocity_gain - free.exact->gains.velocity_gain) < 1e-5 * free.velocity_gain);
+  // iteration 1 designs on the rigid pair alone, 1/(J s^2): J s^2 + kv s + kp = J (s - p)(s - conj p)
+  // gives kp = J |p|^2, kv = 2 J |Re p|, up to the fit's error (measured 1e-12)
+  const auto& first = free.iterations[1];
+  const double magnitude2 = 1.36 * 1.36 * 2;
+  CHECK(std::abs(first.position_gain - kOuterInertia * magnitude2) < 1e-8 * kOuterInertia * magnitude2);
+  CHECK(std::abs(first.velocity_gain - kOuterInertia * 2 * 1.36) < 1e-8 * kOuterInertia * 2 * 1.36);
+}
+
+TEST_CASE("a damped free joint has a simple root at 0 and designs like a stiff one", "[design][rigid]") {
+  const Plant plant = fig41(0.0, 0.05);
+  RootSearchOptions<double> search;
+  search.count = 3;
+  const auto roots = find_eigenvalues(plant.chain(), search);
+  REQUIRE(roots.roots[0].value == complex(0));
+  REQUIRE(roots.roots[1].value != complex(0));  // the angle settles: one root at 0, not two
+  const auto result = design(plant, case2());
+  REQUIRE(result.status == Status::converged);
+  CHECK(result.specification_met);
+  REQUIRE(result.exact.has_value());
+  // the exact gains are totals over the joint's own c = 0.05 the same way
+  CHECK(std::abs(result.position_gain - result.exact->gains.position_gain) < 1e-5 * std::abs(result.position_gain));
+  CHECK(std::abs(result.velocity_gain - result.exact->gains.velocity_gain) < 1e-5 * std::abs(result.velocity_gain));
+}
+
+TEST_CASE("a pinned base's rigid rotation cannot be moved by an elbow torque and is refused before any iteration", "[design][rigid]") {
+  const Plant plant = fig41(1e-6, 0.0, Boundary::pinned);
+  // the independent fact: angular momentum about the pin is conserved, so the elbow torque
+  // excites no 1/s^2 term: below the joint's spring mode theta/tau -> 1/k, and s^2 theta/tau
+  // falls like s^2 / k (against the constant residue 1/J = 24 of the free joint)
+  for (const double w : {1e-6, 1e-7}) {
+    const complex s(0, w);
+    CHECK(std::abs(s * s * transfer_function(plant, s)(0, 0)) < 1.01 * w * w / 1e-6);
+  }
+  int iterations = 0;
+  const std::function<void(const DesignIteration<double>&)> count = [&](const DesignIteration<double>&) { ++iterations; };
+  CHECK_THROWS_WITH(design(plant, case2(), count),
+                    Contains("actuators") && Contains("rigid-body motion") && Contains("cannot be moved by the actuators") &&
+                        Contains("joint_torque at element 1"));
+  CHECK(iterations == 0);
+}
+
+TEST_CASE("a modal model takes every root at s = 0 or none", "[modal][rigid]") {
+  const Plant plant = fig41(0.0);
+  Eigen::VectorXcd one(1);
+  one << complex(0);
+  CHECK_THROWS_WITH(build_modal_model(plant, one), Contains("the chain has 2 roots at s = 0") && Contains("not 1"));
+  Eigen::VectorXcd late(3);
+  late << complex(0, 9.8696), complex(0), complex(0);
+  CHECK_THROWS_WITH(build_modal_model(plant, late), Contains("must come first"));
+}
