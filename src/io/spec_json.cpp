@@ -219,7 +219,7 @@ std::string stem_of(const std::string& origin) {
 
 ArmSpec parse_root(const json& root, const std::string& origin) {
   if (!root.is_object()) fail(origin, "expected a JSON object at the top level, got " + type_of(root));
-  const Object o(root, "", {"name", "chain", "boundary", "sensors", "actuators", "analysis", "design"});
+  const Object o(root, "", {"name", "chain", "boundary", "sensors", "actuators", "analysis", "design", "robustness"});
 
   const std::string name = o.string_or("name", stem_of(origin));
   const std::string description = o.string_or("description", "");

@@ -183,7 +183,7 @@ TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no o
       {"truncated.json", "@: invalid JSON (in /chain/0): line "},
       {"unknown_element_type.json", "/chain/2/type: unknown element type \"bem\""},
       {"unknown_key.json", "/chain/0/EIx: unknown field (expected type, length, EI, mu)"},
-      {"unknown_top_level_key.json", "/desing: unknown field (expected name, chain, boundary, sensors, actuators, analysis, design)"},
+      {"unknown_top_level_key.json", "/desing: unknown field (expected name, chain, boundary, sensors, actuators, analysis, design, robustness)"},
       {"wrong_type_boolean.json", "/chain/1/actuated: expected true or false, got string"},
       {"wrong_type_chain.json", "/chain: expected an array, got object"},
       {"wrong_type_number.json", "/chain/0/EI: expected a number, got string"},

@@ -186,7 +186,7 @@ Scalar element_parameter(const BasicChain<Scalar>& chain, std::size_t element, c
 }
 
 /// A copy of `chain` with one named number of one element replaced; the new chain is validated
-/// (a negative mass is refused naming its pointer, "/chain/3/mass: must not be negative").
+/// (a negative mass is refused naming its pointer, "/chain/3/mass: must be non-negative").
 template <class Scalar>
 BasicChain<Scalar> with_element_parameter(const BasicChain<Scalar>& chain, std::size_t element, const std::string& name,
                                           Scalar value) {
