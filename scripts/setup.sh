@@ -6,8 +6,10 @@
 #           (libFuzzer and the sanitizers); for the Python side also python3-venv and python3-dev
 #   PyPI:   numpy, scipy, pytest, pybind11, scikit-build-core (the bindings and their tests),
 #           matplotlib and python-control (test dependencies: the plot and export tests), mypy
-#           (stubtest) -- always into a virtual environment, never into the system interpreter
-#           (Debian's own python3 refuses that anyway: PEP 668, EXTERNALLY-MANAGED)
+#           (stubtest), dask + distributed (the sweep tests on a LocalCluster), tqdm and pyarrow (the
+#           sweep's progress bar and Parquet output) -- always into a virtual environment, never
+#           into the system interpreter (Debian's own python3 refuses that anyway: PEP 668,
+#           EXTERNALLY-MANAGED)
 # FLEXARM_VENV is the virtual environment (default build/venv); it is made with ${PYTHON:-python3},
 # the python3 first on the PATH unless PYTHON says otherwise.
 set -euo pipefail
@@ -50,7 +52,7 @@ fi
 PY="$venv/bin/python"
 
 pymissing=()
-for m in numpy scipy pytest pybind11 scikit_build_core matplotlib control mypy; do
+for m in numpy scipy pytest pybind11 scikit_build_core matplotlib control mypy dask distributed tqdm pyarrow; do
   "$PY" -c "import $m" 2>/dev/null || pymissing+=("${m//_/-}")
 done
 if [ ${#pymissing[@]} -gt 0 ]; then

@@ -36,7 +36,8 @@ pybind11_add_module(_core MODULE
   bind_control.cpp
   bind_design.cpp
   bind_io.cpp
-  bind_sizing.cpp)
+  bind_sizing.cpp
+  bind_robustness.cpp)
 target_link_libraries(_core PRIVATE flexarm::flexarm flexarm::io)
 target_compile_definitions(_core PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
 flexarm_project_warnings(_core)

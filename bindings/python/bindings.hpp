@@ -44,6 +44,7 @@ void bind_control(py::module_& m);    // PolePlacement, place_poles
 void bind_design(py::module_& m);     // DesignSpec, DesignResult, design
 void bind_io(py::module_& m);         // ArmSpec, parse_spec, load_spec, analyze, reports
 void bind_sizing(py::module_& m);     // Material, Arm, SizingProblem, size_arm, sizing specs (sec. 2)
+void bind_robustness(py::module_& m); // VerdictOptions, judge_closed_loop, check_closed_loop, analyze_robustness
 
 /// A 1-D complex128 array holding a copy of `values`.
 inline py::array_t<std::complex<double>> to_array(const std::vector<complex>& values) {

@@ -35,4 +35,5 @@ non-convergence is a ``Status`` on the result, never an exception.
   bind_design(m);
   bind_io(m);
   bind_sizing(m);
+  bind_robustness(m);
 }

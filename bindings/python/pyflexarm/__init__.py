@@ -22,6 +22,11 @@ Conventions: the state at a station is ``[-w, psi, M, V]`` (include/flexarm/type
 ``s`` is the Laplace variable (1/time). Bad input raises ``ValueError`` (``InvalidArgument``)
 naming the field; non-convergence is a ``Status`` on the result. ``pyflexarm.plot`` draws
 the paper's figures (needs matplotlib).
+
+Studies at scale: ``pyflexarm.sweep`` runs ``analyze``, ``design`` or a fixed-gain closed-loop
+check over a grid or random samples of spec numbers (JSON pointers), in-process or on any
+``concurrent.futures.Executor`` (Dask too); ``pyflexarm.robustness`` judges a design's gains
+over the payload and parameter ranges of the spec's "robustness" object.
 """
 
 from __future__ import annotations
@@ -38,6 +43,8 @@ from ._core import __version__
 __all__ = sorted(
     [name for name in dir(_core) if not name.startswith("_")]
     + ["load_spec", "spec_from_dict", "load_sizing_spec", "sizing_spec_from_dict", "plot"]
+    + ["sweep", "Study", "Grid", "Samples", "Uniform", "Normal", "LogUniform", "SweepRecord", "SweepResult"]
+    + ["robustness", "RobustnessReport"]
 )
 
 
@@ -172,6 +179,10 @@ def sizing_spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> Sizi
         For values that have no JSON form.
     """
     return _core.parse_sizing_spec(_json_text(spec), origin)
+
+
+from .robustness import RobustnessReport, robustness  # noqa: E402  (after the helpers they use)
+from .sweep import Grid, LogUniform, Normal, Samples, Study, SweepRecord, SweepResult, Uniform, sweep  # noqa: E402
 
 
 def __getattr__(name: str) -> Any:

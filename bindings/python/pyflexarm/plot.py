@@ -7,6 +7,8 @@
 - `bode`: magnitude and phase of the exact ``G(j omega)`` against the modal model's.
 - `speed_penalty`: the sizing sweep of sec. 2 (Fig. 2-2): the speed ratio of the
   stiffness-limited arm against arm length, one curve per material and payload.
+- `robustness_locus`: a root-locus style picture of a robustness run: the dominant poles of the
+  fixed-gain closed loop as the payload (or another scanned parameter) moves over its range.
 
 Every function draws into given axes or new ones and returns them; nothing is shown or saved
 (call ``fig.savefig``). matplotlib is imported when a function is called, so importing this
@@ -24,7 +26,7 @@ from . import _core
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["bode", "modes", "mode_shapes", "pole_convergence", "speed_penalty"]
+__all__ = ["bode", "modes", "mode_shapes", "pole_convergence", "robustness_locus", "speed_penalty"]
 
 
 def _pyplot() -> Any:
@@ -295,3 +297,75 @@ def speed_penalty(
     ax.set_title(title or "speed penalty of stiffness sizing (Fig. 2-2)")
     ax.legend(fontsize="small")
     return ax
+
+
+def robustness_locus(
+    report: Any,
+    scan: str = "payload",
+    *,
+    ax: Axes | None = None,
+    all_poles: bool = True,
+) -> Axes:
+    """The dominant closed-loop poles over a robustness scan (root-locus style).
+
+    Parameters
+    ----------
+    report : pyflexarm.RobustnessReport
+        A `pyflexarm.robustness` run.
+    scan : str, optional
+        The scan to draw (default ``"payload"``; or a tolerance's pointer).
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (default: a new figure).
+    all_poles : bool, optional
+        Also the other closed-loop roots found, as small grey dots (default True).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        Re s and Im s (1/time): one line per target (conjugates included) through its dominant
+        pole at each grid point, filled markers where the verdict holds and open ones where it
+        does not, crosses at the targets, and a star at each change of the verdict.
+    """
+    ax = _axes(ax)
+    locus = report.locus(scan)
+    result = report.result
+    dominant = locus["dominant"]
+    met = locus["specification_met"]
+    first = report.scan(scan)
+    if all_poles:
+        poles = locus["poles"][np.isfinite(locus["poles"])]
+        ax.plot(poles.real, poles.imag, ".", color="0.7", markersize=3, label="other closed-loop roots")
+    for k in range(dominant.shape[1]):
+        colour = f"C{k % 10}"
+        track = dominant[:, k]
+        ax.plot(track.real, track.imag, "-", color=colour, linewidth=1)
+        ax.plot(track.real[met], track.imag[met], "o", color=colour, markersize=4,
+                label="verdict holds" if k == 0 else None)
+        ax.plot(track.real[~met], track.imag[~met], "o", color=colour, markersize=4, markerfacecolor="none",
+                label="verdict fails" if k == 0 else None)
+    targets = np.asarray(result.targets)
+    ax.plot(targets.real, targets.imag, "kx", markersize=10, markeredgewidth=2, label="targets")
+    names = [p.pointer() for p in first.parameters]
+    for change in first.changes:
+        check = _core.check_closed_loop(
+            _scan_chain(report, first, change.u), list(targets), result.verdict_options, len(first.points[0].check.roots.roots)
+        )
+        d = np.asarray(check.dominant)
+        ax.plot(d.real, d.imag, "*", color="k", markersize=9)
+        text = ", ".join(f"{n.rsplit('/', 1)[-1]} = {v:.4g}" for n, v in zip(names, change.values))
+        ax.annotate(text, (d.real[0], d.imag[0]), textcoords="offset points", xytext=(6, 6), fontsize="x-small")
+    ax.axvline(0.0, color="0.6", linewidth=0.5)
+    lo = ", ".join(f"{n} {p.low:.4g}..{p.high:.4g}" for n, p in zip(names, first.parameters))
+    ax.set_xlabel("Re s (1/s)")
+    ax.set_ylabel("Im s (rad/s)")
+    ax.set_title(f"dominant poles over {scan} ({lo})", fontsize="small")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def _scan_chain(report: Any, scan: _core.RobustnessScan, u: float) -> _core.Chain:
+    chain = report.design.closed_loop
+    for p in scan.parameters:
+        value = p.high if u == 1.0 else p.low + u * (p.high - p.low)
+        chain = _core.with_element_parameter(chain, p.element, p.field, value)
+    return chain
