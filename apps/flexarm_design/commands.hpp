@@ -15,5 +15,7 @@ int run_analyze(const std::vector<std::string>& args);
 int run_design(const std::vector<std::string>& args);
 /// `flexarm_design sizing SPEC.json [options]`: the strength/stiffness sizing study (sec. 2).
 int run_sizing(const std::vector<std::string>& args);
+/// `flexarm_design robustness SPEC.json [options]`: the designed gains over payload and parameter ranges.
+int run_robustness(const std::vector<std::string>& args);
 
 }  // namespace flexarm::cli

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief flexarm_design: dispatches `analyze | design | sizing`; a bare spec file means design.
+/// \brief flexarm_design: dispatches `analyze | design | sizing | robustness`; a bare spec file means design.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -28,6 +28,7 @@ std::string general_usage() {
        "  analyze   eigenvalues (certified count), damping, residuals, mode shapes\n"
        "  design    the model-update design loop of sec. 4 (needs a \"design\" section)\n"
        "  sizing    the strength/stiffness sizing study of sec. 2\n"
+       "  robustness  the designed gains over the payload and parameter ranges of the spec\n"
        "\n"
        "common options: --output/-o FILE, --quiet/-q, --help/-h; see flexarm_design <command> --help\n"
        "exit status: 0 success, 1 ran but the specification was not met, 2 bad input or error\n";
@@ -52,13 +53,14 @@ int dispatch(const std::vector<std::string>& args) {
   if (first == "analyze") return run_analyze(rest);
   if (first == "design") return run_design(rest);
   if (first == "sizing") return run_sizing(rest);
+  if (first == "robustness") return run_robustness(rest);
   // a bare spec (or options followed by one) is the design command; a word that is neither a
   // command nor a plausible spec file is most likely a mistyped command
   const bool looks_like_file = first == "-" || first[0] == '-' || first.find('.') != std::string::npos ||
                                first.find('/') != std::string::npos;
   if (!looks_like_file)
     throw invalid_argument("'" + one_line(first) +
-                           "': unknown command (expected analyze, design or sizing, or a spec file; see " +
+                           "': unknown command (expected analyze, design, sizing or robustness, or a spec file; see " +
                            program_name() + " --help)");
   return run_design(args);
 }

@@ -14,17 +14,24 @@ with --json one JSON object ``{"name": {"value": v, "unit": "u"}, ...}`` like fl
   search_fig41_10*      the eigenvalue search of flexarm_bench (10 modes), Python and C++
   design_*              one design run (Table 4-1, case 2), from Python, in C++ (flexarm_bench,
                         in process) and by the CLI process
+  sweep_*               pyflexarm.sweep: the fixed-gain closed-loop check of the Table 4-2 arm
+                        (case 2's designed gains) over --sweep-points payloads (default 10 000,
+                        --quick 200) in-process, on a ProcessPoolExecutor and on a Dask
+                        LocalCluster (when distributed is installed), each with one worker per
+                        core; points per second and the parallel efficiency (rate / (workers x
+                        in-process rate))
 
 The C++ figures come from flexarm_bench ($FLEXARM_BENCH, or build/release/apps/flexarm_bench/
 flexarm_bench) and flexarm_design ($FLEXARM_DESIGN, or build/release/apps/flexarm_design)
 when they exist; without them only the Python figures are printed.
 
-usage: python bindings/python/benchmark.py [--quick] [--json] [--points N]
+usage: python bindings/python/benchmark.py [--quick] [--json] [--points N] [--sweep-points N]
 """
 
 from __future__ import annotations
 
 import argparse
+import concurrent.futures as cf
 import json
 import os
 import statistics
@@ -87,11 +94,52 @@ def cpp_bench_figures(quick: bool) -> dict[str, dict]:
     return json.loads(done.stdout) if done.returncode == 0 else {}
 
 
+def sweep_figures(args: argparse.Namespace, add: Callable[[str, float, str], None]) -> None:
+    """Points per second of pyflexarm.sweep on the three executors, and the parallel efficiency."""
+    spec_file = ROOT / "examples" / "specs" / "case2_robustness.json"
+    if not spec_file.exists():
+        return
+    n = args.sweep_points if args.sweep_points is not None else (200 if args.quick else 10_000)
+    workers = os.cpu_count() or 1
+    study = fa.Study.from_spec(spec_file, kind="check", gains="design")
+    points = fa.Grid({"/chain/3/mass": np.linspace(0.0, 0.5, n)})
+
+    def timed(executor: cf.Executor | None) -> float:
+        start = time.perf_counter()
+        result = fa.sweep(study, points, executor)
+        elapsed = time.perf_counter() - start
+        if result.errors:
+            raise RuntimeError(f"sweep benchmark: {len(result.errors)} points failed: {result.errors[0].error}")
+        return n / elapsed
+
+    serial = timed(None)
+    add(f"sweep_check_{n}_in_process", serial, "points/s")
+    with cf.ProcessPoolExecutor(max_workers=workers) as pool:
+        pool.submit(int).result()  # the workers' start-up is not the sweep's
+        rate = timed(pool)
+    add(f"sweep_check_{n}_process_pool_{workers}", rate, "points/s")
+    add("sweep_process_pool_efficiency", 100.0 * rate / (workers * serial), "%")
+    try:
+        import distributed
+    except ImportError:
+        return
+    with distributed.LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster, distributed.Client(cluster) as client:
+        client.submit(int).result()
+        rate = timed(client.get_executor())
+    add(f"sweep_check_{n}_dask_{workers}", rate, "points/s")
+    add("sweep_dask_efficiency", 100.0 * rate / (workers * serial), "%")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Python-call overhead of pyflexarm")
     parser.add_argument("--quick", action="store_true", help="fewer, shorter samples (a smoke run)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--points", type=int, default=10_000, help="points of s for G(s) (default 10000)")
+    parser.add_argument(
+        "--sweep-points", type=int, default=None, help="payloads of the sweep figures (default 10000, --quick 200)"
+    )
     args = parser.parse_args(argv)
     samples, min_seconds = (3, 0.02) if args.quick else (7, 0.3)
 
@@ -194,6 +242,8 @@ def main(argv: list[str] | None = None) -> int:
             # the process: start-up, spec parsing, the same loop, the JSON report
             add("design_case2_cli_process", 1e3 * cli_design, "ms")
             add("design_case2_python_to_cli", py_design / cli_design, "x")
+
+    sweep_figures(args, add)
 
     if args.json:
         print(json.dumps({name: {"value": float(f"{v:.6g}"), "unit": u} for name, v, u in figures}, indent=2))
