@@ -298,3 +298,18 @@ def test_reprs_and_strings() -> None:
     pole = complex(-zeta * omega, omega * np.sqrt(1 - zeta**2))
     assert fa.natural_frequency(pole) == pytest.approx(omega, rel=4e-15)
     assert fa.damping_ratio(pole.conjugate()) == pytest.approx(zeta, rel=1e-14)
+
+
+def test_rigid_body_pairs_in_the_modal_model() -> None:
+    # a free-free beam moves two ways at s = 0; a free joint's model carries a Jordan pair
+    free_free = fa.Chain([fa.Beam(1.0, 1.0, 1.0)], fa.Boundary.free, fa.Boundary.free)
+    assert len(fa.mode_shapes(free_free, 0)) == 2
+    spec = fa.load_spec(spec_path("case2_free_joint"))
+    model = fa.build_modal_model(spec.plant, [0, 0])
+    assert model.rigid_modes == 1
+    np.testing.assert_array_equal(model.A(), [[0, 1], [0, 0]])
+    # theta / tau -> 1 / (J s^2), J = mu L^3 / 3 of the outer link about the hinge (1/24); the
+    # fit on the circle about 0 leaves rounding times its conditioning (1e-11 measured)
+    assert (model.C[0, 0] * model.B[1, 0]).real == pytest.approx(24.0, rel=1e-9)
+    with pytest.raises(ValueError, match="rigid_modes"):
+        fa.ModalModel([0, 0], [[1], [1]], [[1, 0]], rigid_modes=2)

@@ -86,3 +86,14 @@ def test_example_script_renders_every_figure(tmp_path: Path) -> None:
     ]
     for name in expected:
         assert (tmp_path / name).stat().st_size > 1000, name
+
+
+def test_modes_give_a_rigid_body_motion_once() -> None:
+    # the free joint's double root at 0 is one motion: the outer link turning about the hinge
+    spec = fa.load_spec(spec_path("case2_free_joint"))
+    shapes = plot.modes(spec.chain, 2)
+    assert [m.eigenvalue for m in shapes][0] == 0
+    assert shapes[1].eigenvalue.imag == pytest.approx(9.869604401089358, rel=1e-13)  # pi^2: the hinged outer link's first
+    outer = [s for s in shapes[0].samples if s.element == 2]
+    # w = theta (z - 0.5), normalised to tip deflection 1: theta = 2 (rounding of the null vector)
+    np.testing.assert_allclose([-s.state[0].real for s in outer], [2 * (s.z - 0.5) for s in outer], atol=1e-13)

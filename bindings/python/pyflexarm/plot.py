@@ -54,6 +54,9 @@ def _pole_text(s: complex) -> str:
 def modes(chain: _core.Chain, count: int = 3, points_per_beam: int = 41) -> list[_core.ModeShape]:
     """The first modes of a chain: one mode shape per eigenvalue with Im s >= 0, by |s|.
 
+    A repeated eigenvalue gives its independent shapes once each (`mode_shapes`): the double
+    root at 0 of a free joint is one rigid-body motion, one shape.
+
     Parameters
     ----------
     chain : Chain
@@ -69,8 +72,14 @@ def modes(chain: _core.Chain, count: int = 3, points_per_beam: int = 41) -> list
         Normalised so that the largest |w| at the element ends is 1 (ModeShape).
     """
     roots = _core.find_eigenvalues(chain, count=2 * count + 2)
-    upper = [s for s in roots.values() if s.imag >= 0][:count]
-    return [_core.mode_shape(chain, s, points_per_beam) for s in upper]
+    shapes: list[_core.ModeShape] = []
+    previous = None
+    for s in roots.values():
+        if s.imag < 0 or s == previous:
+            continue  # a conjugate, or a repeated root whose shapes are all taken already
+        previous = s
+        shapes += _core.mode_shapes(chain, s, points_per_beam)
+    return shapes[:count]
 
 
 def mode_shapes(
