@@ -20,6 +20,7 @@ FOLDER_STEP = {
     "plant": "plant",
     "modes": "modes",
     "response": "modes",  # the same step as modes: both solve the block system at one s
+    "analysis": "modes",  # eigenvalues and mode shapes of a chain, the analyze command's runner
     "modal": "modal",
     "control": "control",
     "design": "design",

@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "flexarm/analysis/analysis.hpp"
 #include "flexarm/io/report.hpp"
 #include "flexarm/io/spec.hpp"
 
@@ -38,14 +39,8 @@ int run_analyze(const std::vector<std::string>& args) {
   o.points_per_element =
       a.integer("points", o.points_per_element, SpecLimits::min_points_per_element, SpecLimits::max_points_per_element);
 
-  const AnalysisResult result = analyze(spec, o);
-
-  nlohmann::ordered_json report = nlohmann::ordered_json::object();
-  report["flexarm_version"] = version();
-  report["command"] = "analyze";
-  nlohmann::ordered_json body = result;
-  for (auto it = body.begin(); it != body.end(); ++it) report[it.key()] = std::move(it.value());
-  write_output(a.output(), to_text(report));
+  const AnalysisResult result = analyze(spec.plant.chain(), o, spec.name);
+  write_output(a.output(), to_text(envelope("analyze", result)));
 
   std::ostringstream summary;
   summary << spec.name << ": " << result.roots.roots.size() << " eigenvalues";

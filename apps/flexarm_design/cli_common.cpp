@@ -250,6 +250,14 @@ void note(const Arguments& args, const std::string& message) {
   if (!args.quiet()) std::cerr << program_name() << ": " << one_line(message) << "\n";
 }
 
+nlohmann::ordered_json envelope(const std::string& command, const nlohmann::ordered_json& body) {
+  nlohmann::ordered_json report = nlohmann::ordered_json::object();
+  report["flexarm_version"] = version();
+  report["command"] = command;
+  for (auto it = body.begin(); it != body.end(); ++it) report[it.key()] = it.value();
+  return report;
+}
+
 std::string to_text(const nlohmann::ordered_json& report) { return report.dump(2) + "\n"; }
 std::string to_text(const nlohmann::json& report) { return report.dump(2) + "\n"; }
 

@@ -11,7 +11,7 @@
 ///     if (a.help()) { std::cout << usage("analyze", "SPEC.json [options]", "...", options); return 0; }
 ///     const ArmSpec spec = load_spec(a.spec_path());
 ///     ...
-///     write_output(a.output(), to_text(report));
+///     write_output(a.output(), to_text(envelope("analyze", result)));
 ///     return 0;
 ///   }
 ///
@@ -106,6 +106,12 @@ void write_output(const std::string& path, const std::string& text);
 
 /// A progress or summary line on standard error ("flexarm_design: <message>") unless --quiet.
 void note(const Arguments& args, const std::string& message);
+
+/// Every report of every command: the shared envelope {"flexarm_version", "command"} followed
+/// by the keys of the body, which is `to_json(result)` of what the command computed (its first
+/// key names the spec: "spec" for analyze, "name" for design and sizing; docs/spec_schema.md).
+/// Call as `envelope("analyze", result)` with <nlohmann/json.hpp> included.
+nlohmann::ordered_json envelope(const std::string& command, const nlohmann::ordered_json& body);
 
 /// Pretty JSON text (indent 2, trailing newline). Doubles are written as the shortest decimal
 /// that reads back to the same double (at most 17 significant digits); NaN and inf as null.

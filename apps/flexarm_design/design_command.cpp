@@ -49,7 +49,8 @@ int run_design(const std::vector<std::string>& args) {
   d.tolerance = a.number("tolerance", d.tolerance);
   FLEXARM_CHECK(d.tolerance > 0, "--tolerance", "must be positive");
 
-  const auto result = design<double>(spec.plant, d, [&](const DesignIteration<double>& it) {
+  DesignRun run{spec.name, d, {}};
+  run.result = design<double>(spec.plant, d, [&](const DesignIteration<double>& it) {
     std::ostringstream line;
     line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back())
          << ", kp " << it.position_gain << ", kv " << it.velocity_gain << ", error " << it.error;
@@ -58,11 +59,8 @@ int run_design(const std::vector<std::string>& args) {
     note(a, line.str());
   });
 
-  nlohmann::ordered_json report = nlohmann::ordered_json::object();
-  report["flexarm_version"] = version();
-  report["command"] = "design";
-  design_report(report, result, spec.name, d);
-  write_output(a.output(), to_text(report));
+  const DesignResult<double>& result = run.result;
+  write_output(a.output(), to_text(envelope("design", run)));
   note(a, spec.name + ": " + to_string(result.status) + ": " + result.message);
   for (const auto& w : result.warnings) note(a, spec.name + ": warning: " + w);
   // exit 0 only for a closed loop that meets the specification (design/verdict.hpp), not for a

@@ -8,9 +8,12 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "flexarm/io/sizing_spec.hpp"
+#include "flexarm/sizing/study.hpp"
 
 namespace flexarm::cli {
 
@@ -44,9 +47,9 @@ int run_sizing(const std::vector<std::string>& args) {
   if (a.has("csv") && csv != "-" && csv == a.output())
     throw invalid_argument("--csv: the same file as --output");
 
-  const SizingStudy study = run_sizing_study(spec);
+  const SizingStudy study{sizing_study(spec.problem, spec.sweep, spec.drive_follows_link), spec};
 
-  write_output(a.output(), sizing_report_json(study));
+  write_output(a.output(), to_text(envelope("sizing", study)));
   if (a.has("csv")) write_output(csv, sizing_sweep_csv(study));
 
   const SizingResult& d = study.design;

@@ -153,7 +153,7 @@ str
       "analyze",
       [](const ArmSpec& spec, std::optional<AnalysisOptions> options) {
         py::gil_scoped_release release;
-        return options ? analyze(spec, *options) : analyze(spec);
+        return analyze(spec.plant.chain(), options.value_or(spec.analysis), spec.name);
       },
       arg("spec"), arg("options") = py::none(), R"doc(
 What ``flexarm_design analyze`` computes: eigenvalues (certified) and mode shapes.
@@ -185,8 +185,7 @@ str
   m.def(
       "design_report_json",
       [](const DesignResult<double>& result, const std::string& name, const DesignSpec& spec, int indent) {
-        nlohmann::ordered_json j = nlohmann::ordered_json::object();
-        design_report(j, result, name, spec);
+        const nlohmann::ordered_json j = DesignRun{name, spec, result};
         return j.dump(indent) + "\n";
       },
       arg("result"), arg("name"), arg("spec"), arg("indent") = 2, R"doc(

@@ -77,7 +77,7 @@ real_tolerance : float
       .def_readonly("value", &R::value, "the eigenvalue s (1/time)")
       .def_readonly("residual", &R::residual,
                     "dimensionless residual of the characteristic function at the root (CharacteristicValue.relative)")
-      .def_readonly("iterations", &R::iterations, "Muller iterations spent on it")
+      .def_readonly("iterations", &R::iterations, "Muller iterations of the run that found it (0 for a root at s = 0)")
       .def("__repr__", [](const R& r) {
         return "Root(value=" + repr_complex(r.value) + ", residual=" + repr_double(r.residual) + ")";
       });
@@ -91,7 +91,7 @@ as were found; otherwise ``status`` is not ``converged`` and ``message`` says wh
       .def_readonly("roots", &Set::roots, "the roots (list of Root), by |s|, then by Im s (conjugates adjacent)")
       .def_readonly("status", &Set::status, "Status.converged when certified")
       .def_readonly("found_in_disc", &Set::found_in_disc, "roots found in |s| < radius")
-      .def_readonly("counted_in_disc", &Set::counted_in_disc, "roots counted there by the argument principle (-1: unresolved)")
+      .def_readonly("counted_in_disc", &Set::counted_in_disc, "roots counted there by the argument principle (None: unresolved)")
       .def_readonly("radius", &Set::radius, "radius of the counting disc (1/time)")
       .def_readonly("certified", &Set::certified, "found_in_disc == counted_in_disc")
       .def_readonly("evaluations", &Set::evaluations, "evaluations of the characteristic function")

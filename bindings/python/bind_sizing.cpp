@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "flexarm/io/sizing_spec.hpp"
 #include "flexarm/sizing/sizing.hpp"
+#include "flexarm/sizing/study.hpp"
 
 namespace flexarm::python {
 
@@ -606,7 +607,8 @@ Raises
 ValueError
     For an unreadable path or a bad document, naming the path or the field.
 )doc");
-  m.def("sweep_problem", &sweep_problem, arg("spec"), arg("material"), arg("length"), arg("payload_mass"), R"doc(
+  m.def("sweep_problem", static_cast<SizingProblem (*)(const SizingSpec&, const Material&, double, double)>(&sweep_problem),
+        arg("spec"), arg("material"), arg("length"), arg("payload_mass"), R"doc(
 The problem of one sweep point: the spec's problem with this material, length and payload.
 
 Parameters
@@ -642,7 +644,12 @@ bool
                std::to_string(points) + " sweep points, ok=" + (s.ok() ? "True" : "False") + ")";
       });
 
-  m.def("run_sizing_study", &run_sizing_study, arg("spec"), arg("options") = SizingOptions{}, ReleaseGil(), R"doc(
+  m.def(
+      "run_sizing_study",
+      [](const SizingSpec& spec, const SizingOptions& options) {
+        return SizingStudy{sizing_study(spec.problem, spec.sweep, spec.drive_follows_link, options), spec};
+      },
+      arg("spec"), arg("options") = SizingOptions{}, ReleaseGil(), R"doc(
 The headline design and the sweep of a sizing spec, as ``flexarm_design sizing``.
 
 Parameters

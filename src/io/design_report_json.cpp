@@ -31,9 +31,11 @@ nlohmann::ordered_json verdict_json(const DesignVerdict<double>& v) {
 }
 }  // namespace
 
-void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result, const std::string& name,
-                   const DesignSpec& spec) {
-  j["name"] = name;
+void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
+  const DesignResult<double>& result = run.result;
+  const DesignSpec& spec = run.spec;
+  j = nlohmann::ordered_json::object();
+  j["name"] = run.name;
   j["status"] = to_string(result.status);
   j["specification_met"] = result.specification_met;
   j["method"] = to_string(result.method);

@@ -36,7 +36,7 @@ void write_roots(J& j, const RootSet<double>& roots) {
   for (const auto& r : roots.roots) list.push_back(eigenvalue_json<J>(r.value, r.residual));
   J cert = J::object();
   cert["found"] = roots.found_in_disc;
-  cert["counted"] = roots.counted_in_disc >= 0 ? J(roots.counted_in_disc) : J(nullptr);
+  cert["counted"] = roots.counted_in_disc ? J(*roots.counted_in_disc) : J(nullptr);
   cert["radius"] = number<J>(roots.radius);
   cert["certified"] = roots.certified;
   cert["status"] = to_string(roots.status);
@@ -112,30 +112,6 @@ double damping_ratio(const complex& s) {
   // + 0.0 turns -0.0 (an undamped root with Re s = -0) into 0
   return w > 0 ? -s.real() / w + 0.0 : std::numeric_limits<double>::quiet_NaN();
 }
-
-AnalysisResult analyze(const ArmSpec& spec, const AnalysisOptions& options) {
-  FLEXARM_CHECK(options.eigenvalues >= 1, "eigenvalues", "must be at least 1");
-  FLEXARM_CHECK(options.mode_shapes >= 0, "mode_shapes", "must not be negative");
-  FLEXARM_CHECK(options.points_per_element >= SpecLimits::min_points_per_element, "points_per_element",
-                "must be at least " << SpecLimits::min_points_per_element);
-  AnalysisResult out;
-  out.name = spec.name;
-  out.requested = options.eigenvalues;
-  RootSearchOptions<double> search;
-  // every mode could be a conjugate pair: 2 eigenvalues per requested mode shape
-  search.count = std::max(options.eigenvalues, 2 * options.mode_shapes);
-  out.roots = find_eigenvalues(spec.plant.chain(), search);
-  upper_member_first<double>(out.roots.roots, [](const Root<double>& r) { return r.value; });
-  for (std::size_t i = 0; i < out.roots.roots.size() && static_cast<int>(out.modes.size()) < options.mode_shapes; ++i) {
-    const complex s = out.roots.roots[i].value;
-    if (s.imag() < 0) continue;  // the conjugate of the previous mode
-    out.modes.push_back(mode_shape(spec.plant.chain(), s, options.points_per_element));
-    out.mode_eigenvalue.push_back(i);
-  }
-  return out;
-}
-
-AnalysisResult analyze(const ArmSpec& spec) { return analyze(spec, spec.analysis); }
 
 std::string analysis_report_json(const AnalysisResult& result, int indent) {
   nlohmann::ordered_json j;

@@ -214,39 +214,6 @@ SizingSpec load_sizing_spec(const std::string& path) {
   return parse_sizing_spec(text, path == "-" ? "<stdin>" : path);
 }
 
-SizingProblem sweep_problem(const SizingSpec& spec, const Material& material, double length, double payload_mass) {
-  SizingProblem p = spec.problem;
-  p.arm.link_material = material;
-  if (spec.drive_follows_link) p.arm.drive_material = material;
-  p.arm.length = length;
-  p.arm.payload_mass = payload_mass;
-  return p;
-}
-
-bool SizingStudy::ok() const {
-  if (design.status != Status::converged) return false;
-  for (const auto& family : sweep)
-    for (const auto& point : family)
-      if (point.result.status != Status::converged) return false;
-  return true;
-}
-
-SizingStudy run_sizing_study(const SizingSpec& spec, const SizingOptions& options) {
-  SizingStudy study;
-  study.spec = spec;
-  study.design = size_arm(spec.problem, options);
-  if (spec.sweep) {
-    for (const auto& m : spec.sweep->materials) {
-      std::vector<SweepPoint> family;
-      for (double L : spec.sweep->lengths)
-        for (double mass : spec.sweep->payload_masses)
-          family.push_back({m.name, L, mass, size_arm(sweep_problem(spec, m, L, mass), options)});
-      study.sweep.push_back(std::move(family));
-    }
-  }
-  return study;
-}
-
 void to_json(ojson& j, const Material& m) {
   j = ojson{{"name", m.name},
             {"youngs_modulus", m.youngs_modulus},

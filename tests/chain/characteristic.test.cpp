@@ -357,7 +357,7 @@ TEST_CASE("roots of real chains come in conjugate pairs, and a full-circle count
     count_options.initial_samples = 256;
     const auto full = count_roots_in_disc<double>([&](const complex& s) { return characteristic(chain, s).value; },
                                                   complex(0), found.radius, false, count_options);
-    REQUIRE(full.reliable);
+    REQUIRE(full.status == Status::converged);
     CHECK(full.count == found.found_in_disc);
     // and the reported list is closed under conjugation (pairs adjacent, -i first)
     for (std::size_t k = 0; k < found.roots.size();) {

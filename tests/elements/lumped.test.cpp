@@ -60,7 +60,7 @@ double check_two_roots(const Chain& chain, const std::vector<complex>& expected)
   auto d = [&](const complex& s) { return characteristic(chain, s).value; };
   const double radius = 10 * std::max(std::abs(expected[0]), std::abs(expected[1]));
   const auto counted = count_roots_in_disc<double>(d, complex(0), radius, false);
-  REQUIRE(counted.reliable);
+  REQUIRE(counted.status == Status::converged);
   CHECK(counted.count == 2);
   double worst = 0;
   for (const complex& r : expected) {

@@ -17,7 +17,7 @@ const std::string kSpecs = std::string(FLEXARM_SOURCE_DIR) + "/examples/specs/";
 
 TEST_CASE("analysis of the Fig. 4-1 arm: the paper's iteration-0 pole, pairs upper member first", "[io][report]") {
   const ArmSpec spec = load_spec(kSpecs + "book_majette_fig4_1.json");
-  const AnalysisResult r = analyze(spec);
+  const AnalysisResult r = analyze(spec.plant.chain(), spec.analysis, spec.name);
   REQUIRE(r.roots.certified);
   REQUIRE(r.roots.roots.size() >= 10);
   CHECK(r.requested == 10);
@@ -49,7 +49,7 @@ TEST_CASE("the analysis report JSON has every documented field at full precision
   options.eigenvalues = 4;
   options.mode_shapes = 1;
   options.points_per_element = 5;
-  const AnalysisResult r = analyze(spec, options);
+  const AnalysisResult r = analyze(spec.plant.chain(), options, spec.name);
   const auto j = nlohmann::json::parse(analysis_report_json(r));
   CHECK(j.at("spec") == "book_majette_fig4_1");
   CHECK(j.at("requested_eigenvalues") == 4);
@@ -68,7 +68,8 @@ TEST_CASE("the analysis report JSON has every documented field at full precision
   CHECK(c.at("certified") == true);
   CHECK(c.at("status") == "converged");
   CHECK(c.at("found") == r.roots.found_in_disc);
-  CHECK(c.at("counted") == r.roots.counted_in_disc);
+  REQUIRE(r.roots.counted_in_disc.has_value());
+  CHECK(c.at("counted") == *r.roots.counted_in_disc);
   CHECK(c.at("radius").get<double>() == r.roots.radius);
   CHECK(c.at("message") == r.roots.message);
   const auto& modes = j.at("mode_shapes");

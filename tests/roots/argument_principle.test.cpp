@@ -45,8 +45,8 @@ TEST_CASE("argument principle counts the zeros of polynomials in discs", "[roots
     const auto full = count_roots_in_disc<double>(p, complex(0), radius, false);
     const auto half = count_roots_in_disc<double>(p, complex(0), radius, true);
     INFO("radius " << radius);
-    REQUIRE(full.reliable);
-    REQUIRE(half.reliable);
+    REQUIRE(full.status == Status::converged);
+    REQUIRE(half.status == Status::converged);
     CHECK(full.count == expected);
     CHECK(half.count == expected);
   }
@@ -55,7 +55,7 @@ TEST_CASE("argument principle counts the zeros of polynomials in discs", "[roots
                                        std::pair{complex(1, -1), 3.0}, std::pair{complex(-4, 3), 2.0}}) {
     const auto c = count_roots_in_disc<double>(p, center, radius, false);
     INFO("centre " << center << " radius " << radius);
-    REQUIRE(c.reliable);
+    REQUIRE(c.status == Status::converged);
     CHECK(c.count == p.inside(center, radius));
   }
 }
@@ -63,7 +63,7 @@ TEST_CASE("argument principle counts the zeros of polynomials in discs", "[roots
 TEST_CASE("argument principle counts multiple zeros with their multiplicity", "[roots][argument_principle]") {
   const Polynomial p{{complex(0.3, 0), complex(0.3, 0), complex(0.3, 0), complex(-2, 0), complex(0, 0.5), complex(0, -0.5)}};
   const auto c = count_roots_in_disc<double>(p, complex(0), 1.0, true);
-  REQUIRE(c.reliable);
+  REQUIRE(c.status == Status::converged);
   CHECK(c.count == 5);
 }
 
@@ -94,8 +94,8 @@ TEST_CASE("argument principle on exponential-type functions with known zeros", "
     RootCountOptions<double> options;
     options.initial_samples = 64;
     const auto n = count_roots_in_disc<double>(c.f, complex(0), c.radius, true, options);
-    INFO(c.name << ": count " << n.count << ", reliable " << n.reliable << ", evaluations " << n.evaluations);
-    REQUIRE(n.reliable);
+    INFO(c.name << ": count " << n.count << ", status " << to_string(n.status) << ", evaluations " << n.evaluations);
+    REQUIRE(n.status == Status::converged);
     CHECK(n.count == c.expected);
   }
 }
@@ -115,7 +115,7 @@ TEST_CASE("argument principle on a function far outside the double range", "[roo
   options.initial_samples = 4096;
   const auto n = count_roots_in_disc<double>(f, complex(0), 30.0, true, options);
   INFO("evaluations " << n.evaluations);
-  REQUIRE(n.reliable);
+  REQUIRE(n.status == Status::converged);
   CHECK(n.count == 2);
 }
 
@@ -130,8 +130,8 @@ TEST_CASE("an aliased (under-sampled) contour never reports an impossible count 
     return Scaled{std::exp(complex(0, s2.imag())) * (s2 - 1.0), s2.real()};
   };
   const auto n = count_roots_in_disc<double>(f, complex(0), 30.0, true);
-  INFO("count " << n.count << ", reliable " << n.reliable);
-  CHECK((n.count >= 0 || !n.reliable));
+  INFO("count " << n.count << ", status " << to_string(n.status));
+  CHECK((n.count >= 0 || !(n.status == Status::converged)));
 }
 
 TEST_CASE("argument principle counts the roots of a cantilever's characteristic function", "[roots][argument_principle]") {
@@ -143,7 +143,7 @@ TEST_CASE("argument principle counts the roots of a cantilever's characteristic 
   options.initial_samples = 128;
   const auto n = count_roots_in_disc<double>([&](const complex& s) { return characteristic(beam, s).value; }, complex(0),
                                              radius, true, options);
-  REQUIRE(n.reliable);
+  REQUIRE(n.status == Status::converged);
   CHECK(n.count == 10);
 }
 
@@ -151,17 +151,17 @@ TEST_CASE("a zero on the contour makes the count unreliable; a zero a hair off i
   SECTION("zero exactly at a sample point") {
     const Polynomial p{{complex(1, 0), complex(-0.2, 0)}};  // s = 1 is the sample at angle 0
     const auto c = count_roots_in_disc<double>(p, complex(0), 1.0, false);
-    CHECK_FALSE(c.reliable);
+    CHECK_FALSE(c.status == Status::converged);
   }
   SECTION("zero on the circle between samples") {
     const Polynomial p{{std::polar(1.0, 0.3), complex(0.1, 0.1)}};
     const auto c = count_roots_in_disc<double>(p, complex(0), 1.0, false);
-    CHECK_FALSE(c.reliable);
+    CHECK_FALSE(c.status == Status::converged);
   }
   SECTION("conjugate pair on the circle, half-circle variant") {
     const Polynomial p{{std::polar(2.0, 1.1), std::polar(2.0, -1.1)}};
     const auto c = count_roots_in_disc<double>(p, complex(0), 2.0, true);
-    CHECK_FALSE(c.reliable);
+    CHECK_FALSE(c.status == Status::converged);
   }
   SECTION("zeros 1e-8 inside and 1e-8 outside are resolved") {
     // the phase turns by ~pi over an arc ~1e-8 long: ~25 bisections of a 2 pi / 32 interval,
@@ -170,8 +170,8 @@ TEST_CASE("a zero on the contour makes the count unreliable; a zero a hair off i
     const Polynomial outside{{std::polar(1.0 + 1e-8, 0.3), complex(0.1, 0.1)}};
     const auto a = count_roots_in_disc<double>(inside, complex(0), 1.0, false);
     const auto b = count_roots_in_disc<double>(outside, complex(0), 1.0, false);
-    REQUIRE(a.reliable);
-    REQUIRE(b.reliable);
+    REQUIRE(a.status == Status::converged);
+    REQUIRE(b.status == Status::converged);
     CHECK(a.count == 2);
     CHECK(b.count == 1);
   }

@@ -11,7 +11,7 @@ namespace {
 int count_in(const Chain& chain, double radius) {
   auto f = [&](const complex& s) { return characteristic(chain, s).value; };
   const auto c = count_roots_in_disc<double>(f, complex(0), radius, true, {0.5, 512, 50});
-  REQUIRE(c.reliable);
+  REQUIRE(c.status == Status::converged);
   return c.count;
 }
 int found_in(const RootSet<double>& roots, double radius) {

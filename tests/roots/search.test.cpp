@@ -42,3 +42,31 @@ TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e
   // the former 1e-10 let five digits go.
   CHECK(worst <= 1e-13);
 }
+
+TEST_CASE("every root carries the Muller iterations of the run that found it", "[roots][search]") {
+  // A free-free beam on a joint spring: a rigid-body double root at s = 0 (counted, never
+  // iterated to: 0 iterations) and flexible pairs (each found by one Muller run, which takes at
+  // least one step and at most max_iterations). The runs are internal to the search, so the
+  // bounds are the check: a field left unfilled (always 0) fails the lower bound.
+  const Chain free_free({Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
+  RootSearchOptions<double> options;
+  options.count = 8;
+  const auto roots = find_eigenvalues(free_free, options);
+  REQUIRE(roots.certified);
+  int zero = 0;
+  for (std::size_t i = 0; i < roots.roots.size(); ++i) {
+    const auto& r = roots.roots[i];
+    INFO("root " << r.value << ": " << r.iterations << " iterations");
+    if (r.value == complex(0)) {
+      ++zero;
+      CHECK(r.iterations == 0);
+    } else {
+      CHECK(r.iterations >= 1);
+      CHECK(r.iterations <= options.muller.max_iterations);
+    }
+    // the two members of a conjugate pair come from one run
+    if (i + 1 < roots.roots.size() && roots.roots[i + 1].value == std::conj(r.value) && r.value.imag() != 0)
+      CHECK(roots.roots[i + 1].iterations == r.iterations);
+  }
+  CHECK(zero >= 2);  // translation and rotation of the free-free beam
+}

@@ -160,7 +160,7 @@ TEST_CASE("the required drive puts the clamped fundamental exactly at the target
   REQUIRE(clamped_frequency(a.rigid_drive_chain(R), options).value > omega);
 
   const auto ke = required_joint_stiffness(a, R, omega, options);
-  REQUIRE(ke.feasible);
+  REQUIRE(ke.status == Status::converged);
   // 1e-10: the affine solve is exact up to rounding of D (~1e-15 relative)
   CHECK(ke.residual <= 1e-10);
   const auto f1 = clamped_frequency(a.clamped_chain_with_stiffness(R, ke.stiffness), options);
@@ -168,7 +168,9 @@ TEST_CASE("the required drive puts the clamped fundamental exactly at the target
   CHECK(f1.value == Approx(omega).epsilon(1e-10));
 
   // with the belt's own inertia at the joint (k - J_b omega^2 acts as k_e)
-  const double area = drive_area_for_frequency(a, R, omega, options);
+  const auto drive = drive_area_for_frequency(a, R, omega, options);
+  REQUIRE(drive.status == Status::converged);
+  const double area = drive.area;
   REQUIRE(area > 0);
   CHECK(a.drive_stiffness(area, R) > ke.stiffness);
   const auto f2 = clamped_frequency(a.clamped_chain(R, area), options);
@@ -177,5 +179,5 @@ TEST_CASE("the required drive puts the clamped fundamental exactly at the target
 
   // above the rigid-drive fundamental no drive is stiff enough
   const double too_high = 1.01 * clamped_frequency(a.rigid_drive_chain(R), options).value;
-  CHECK(drive_area_for_frequency(a, R, too_high, options) < 0);
+  CHECK(drive_area_for_frequency(a, R, too_high, options).status == Status::failed);
 }

@@ -105,7 +105,9 @@ TEST_CASE("R_stiffness: the least-inertia split meets the clamped frequency exac
         Approx(p.required_clamped_frequency()).epsilon(1e-9));
   // a local minimum of the total inertia over R (each R with its own least drive)
   auto objective = [&](double R) {
-    const double area = drive_area_for_frequency(p.arm, R, p.required_clamped_frequency());
+    const auto drive = drive_area_for_frequency(p.arm, R, p.required_clamped_frequency());
+    REQUIRE(drive.status == Status::converged);
+    const double area = drive.area;
     return p.arm.actuator_inertia(R, area).total();
   };
   for (double d : {1e-3, 1e-2, 1e-1}) {
@@ -217,7 +219,7 @@ TEST_CASE("the sizing is templated on the scalar: long double agrees with double
   const long double R = 0.07L, omega = 150.0L;
   const auto kl = required_joint_stiffness(q.arm, R, omega);
   const auto kd = required_joint_stiffness(p.arm, 0.07, 150.0);
-  REQUIRE(kl.feasible);
+  REQUIRE(kl.status == Status::converged);
   CHECK(static_cast<double>(kl.stiffness) == Approx(kd.stiffness).epsilon(1e-10));
   const auto f = clamped_frequency(q.arm.clamped_chain_with_stiffness(R, kl.stiffness));
   CHECK(f.certified);

@@ -71,7 +71,7 @@ TEST_CASE("the example sizing specs parse", "[sizing][io]") {
 TEST_CASE("the headline example of the steel spec", "[sizing][io][paper]") {
   SizingSpec spec = load_sizing_spec(example("sizing_steel.json"));
   spec.sweep.reset();
-  const SizingStudy study = run_sizing_study(spec);
+  const SizingStudy study{sizing_study(spec.problem, spec.sweep, spec.drive_follows_link), spec};
   REQUIRE(study.ok());
   const auto& d = study.design;
   // sec. 2.3: pi rad in 1 s strength-limited -> "approximately 1.5 rad" stiffness-limited;
@@ -204,7 +204,7 @@ TEST_CASE("bad sizing specs are rejected with a JSON pointer", "[sizing][io]") {
 TEST_CASE("the report: JSON fields and one CSV row per sweep point", "[sizing][io]") {
   SizingSpec spec = parse_sizing_spec(
       with("", "sweep", R"({"lengths": [0.8, 1.4], "payload_masses": [5, 20], "materials": ["steel", "aluminium"]})"));
-  const SizingStudy study = run_sizing_study(spec);
+  const SizingStudy study{sizing_study(spec.problem, spec.sweep, spec.drive_follows_link), spec};
   REQUIRE(study.ok());
   const auto j = nlohmann::json::parse(sizing_report_json(study));
   CHECK(j["status"] == "converged");

@@ -13,6 +13,7 @@
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/detail/beam_functions.hpp"
 #include "flexarm/detail/compound.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/elements/beam.hpp"
 #include "flexarm/types.hpp"
 
@@ -136,9 +137,9 @@ CharacteristicValue<Scalar> characteristic(const BasicChain<Scalar>& chain, cons
   for (int p = 0; p < 6; ++p) largest = std::max(largest, y(p).real() * y(p).real() + y(p).imag() * y(p).imag());
   const Scalar norm = sqrt(largest);
   const Complex<Scalar> d = y(out) / norm;
-  // |d| <= 1; its square is exact enough unless it underflows (then hypot)
+  // |d| <= 1; its square is exact enough unless it underflows (then hypot; detail/tolerances.hpp)
   const Scalar d2 = d.real() * d.real() + d.imag() * d.imag();
-  return {{d, log_scale + log(norm)}, d2 > Scalar(1e-280) ? sqrt(d2) : abs(d)};
+  return {{d, log_scale + log(norm)}, d2 > detail::Tolerances<Scalar>::square_underflow() ? sqrt(d2) : abs(d)};
 }
 
 }  // namespace flexarm

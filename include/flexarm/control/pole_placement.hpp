@@ -926,6 +926,24 @@ EigenvectorSpace<Scalar> eigenvector_space(const PlacementMatrix<Scalar>& h, con
 /// c_j = K x_j read off S_j's basis, is one linear solve. B square: `detail::place_square`.
 /// If A, B are real and the poles closed under conjugation, conjugate poles get conjugate
 /// eigenvectors, so K is real.
+///
+/// \brief The state feedback u = -K x that puts the eigenvalues of A - B K at `poles`.
+/// \param a the n x n system matrix A (1/time)
+/// \param b the n x m input matrix B, 1 <= m <= n (state units per input unit and time); one
+///   input goes to place_poles_single_input, m = n to the square solve
+/// \param poles the n requested closed-loop poles (1/time); closed under conjugation for a real K
+/// \param options tolerances: pole_tolerance (the accuracy goal of `converged`), sweeps, warnings
+/// \return K (m x n, input units per state unit) with the achieved poles, their worst relative
+///   error, the closed-loop condition number and a Status: converged only when every achieved pole
+///   is within pole_tolerance of its request; a placement that misses is reported, not thrown
+/// \throws invalid_argument if the shapes disagree or A, B or the poles are not finite
+/// \code
+/// Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2, 2), b(2, 1);
+/// a(0, 1) = 1.0;                     // a double integrator, x = [theta, theta_dot]
+/// b << 0.0, 1.0;
+/// const auto placed = place_poles<double>(a, b, {complex(-1, 1), complex(-1, -1)});
+/// if (placed.status == Status::converged) std::cout << placed.K << "\n";  // [2 2]
+/// \endcode
 template <class Scalar>
 PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& a,
                                   const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& b,

@@ -84,7 +84,7 @@ DesignVerdict<Scalar> judge_closed_loop(const RootSet<Scalar>& roots, const std:
   DesignVerdict<Scalar> v;
   v.certified = roots.certified;
   v.found = roots.found_in_disc;
-  v.counted = roots.counted_in_disc;
+  v.counted = roots.counted_in_disc.value_or(-1);
   Scalar slowest_decay = std::numeric_limits<Scalar>::infinity(), highest = 0;
   for (const auto& t : targets) {
     slowest_decay = std::min(slowest_decay, -t.real());

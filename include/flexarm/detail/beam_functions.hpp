@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "flexarm/detail/compound.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm::detail {
@@ -52,7 +53,8 @@ inline Complex<Scalar> sqrt_minus_i(const Complex<Scalar>& s) {
   }
   const Scalar n = x * x + y * y;
   // 2^-900 < |s|^2 < 2^900: no overflow, no precision lost to underflow of the squares
-  if (!(n > Scalar(1.18e-271) && n < Scalar(8.45e270))) return sqrt(Complex<Scalar>(x, y));
+  constexpr Scalar low = Tolerances<Scalar>::square_range_low(), high = Tolerances<Scalar>::square_range_high();
+  if (!(n > low && n < high)) return sqrt(Complex<Scalar>(x, y));
   const Scalar t = sqrt((sqrt(n) + abs(x)) / Scalar(2));  // >= sqrt(|s| / 2) > 0
   if (x >= Scalar(0)) return {t, y / (Scalar(2) * t)};
   return {abs(y) / (Scalar(2) * t), copysign(t, y)};  // the sign of csqrt on the cut
@@ -128,7 +130,7 @@ void apply_compound2(const TransferMatrix<Scalar>& t, CompoundVector<Scalar>& y)
 /// underflows is negligible anyway.
 template <class Scalar>
 std::array<Complex<Scalar>, 4> beam_functions_series(const Complex<Scalar>& x) {
-  const Scalar tol = NumericTraits<Scalar>::epsilon() * Scalar(0.25);
+  const Scalar tol = Tolerances<Scalar>::series_tolerance();
   auto norm2 = [](const Complex<Scalar>& z) { return z.real() * z.real() + z.imag() * z.imag(); };
   std::array<Complex<Scalar>, 4> c{};
   for (int k = 0; k < 4; ++k) {

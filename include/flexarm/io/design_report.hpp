@@ -12,8 +12,16 @@
 
 namespace flexarm {
 
-/// name: the spec's name; tolerance: the specification the status refers to.
-void design_report(nlohmann::ordered_json& j, const DesignResult<double>& result, const std::string& name,
-                   const DesignSpec& spec);
+/// What a design report holds: the spec's name, the design specification the status refers
+/// to (tolerance, model order, fit), and what design() returned for it.
+struct DesignRun {
+  std::string name;
+  DesignSpec spec;
+  DesignResult<double> result;
+};
+
+/// The report's body (docs/spec_schema.md), as `flexarm_design design` writes it inside its
+/// envelope. Include <nlohmann/json.hpp> to use it.
+void to_json(nlohmann::ordered_json& j, const DesignRun& run);
 
 }  // namespace flexarm

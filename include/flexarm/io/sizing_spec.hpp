@@ -13,6 +13,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "flexarm/sizing/sizing.hpp"
+#include "flexarm/sizing/study.hpp"
 
 namespace flexarm {
 
@@ -25,12 +26,8 @@ struct SizingSpecLimits {
   static constexpr std::size_t max_sweep_points = 20000;  ///< lengths x payloads x materials
 };
 
-/// The Fig. 2-2 sweep: every (length, payload) pair, for each material.
-struct SizingSweepSpec {
-  std::vector<double> lengths;         ///< m
-  std::vector<double> payload_masses;  ///< kg
-  std::vector<Material> materials;     ///< link material of each family of curves
-};
+/// The "sweep" section of a sizing spec: the Fig. 2-2 sweep of sizing/study.hpp.
+using SizingSweepSpec = SizingSweep;
 
 struct SizingSpec {
   std::string name;
@@ -55,20 +52,16 @@ SizingSpec parse_sizing_spec(const std::string& text, const std::string& origin 
 /// files over 16 MiB are rejected with invalid_argument naming the path.
 SizingSpec load_sizing_spec(const std::string& path);
 
-/// The problem of one sweep point.
-SizingProblem sweep_problem(const SizingSpec& spec, const Material& material, double length, double payload_mass);
+/// The problem of one sweep point of the spec (sizing/study.hpp's sweep_problem).
+inline SizingProblem sweep_problem(const SizingSpec& spec, const Material& material, double length, double payload_mass) {
+  return sweep_problem(spec.problem, spec.drive_follows_link, material, length, payload_mass);
+}
 
-/// Everything `flexarm_design sizing` computes: the headline design and the sweep.
-struct SizingStudy {
+/// What a sizing report holds: the spec and what the study (sizing/study.hpp's
+/// sizing_study, run by the caller) computed for it. Data only: the io layer reads and writes.
+struct SizingStudy : SizingStudyResult {
   SizingSpec spec;
-  SizingResult design;
-  /// For each sweep material, its points (lengths outer, payloads inner).
-  std::vector<std::vector<SweepPoint>> sweep;
-  /// Every design converged and was verified by the root search.
-  bool ok() const;
 };
-
-SizingStudy run_sizing_study(const SizingSpec& spec, const SizingOptions& options = {});
 
 /// The report as pretty JSON text (indent 2; shortest round-trip doubles; non-finite as null).
 std::string sizing_report_json(const SizingStudy& study, int indent = 2);

@@ -12,20 +12,12 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "flexarm/analysis/analysis.hpp"
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/design/design_spec.hpp"
 #include "flexarm/plant/plant.hpp"
 
 namespace flexarm {
-
-/// What `flexarm_design analyze` reports.
-struct AnalysisOptions {
-  int eigenvalues = 10;          ///< the first N eigenvalues by magnitude
-  /// mode shapes of the first this many modes (0: none); a mode is an eigenvalue with
-  /// Im s >= 0, the conjugate member of a pair having the conjugate shape
-  int mode_shapes = 0;
-  int points_per_element = 21;   ///< samples along each beam for mode shapes
-};
 
 /// Limits of the spec schema (sizes that keep a run bounded; see docs/spec_schema.md).
 struct SpecLimits {
@@ -33,7 +25,7 @@ struct SpecLimits {
   static constexpr int max_nesting = 64;             ///< JSON nesting depth
   static constexpr int max_eigenvalues = 2000;
   static constexpr int max_mode_shapes = 1000;
-  static constexpr int min_points_per_element = 2;
+  static constexpr int min_points_per_element = AnalysisOptions::min_points_per_element;
   static constexpr int max_points_per_element = 100000;
   static constexpr int max_model_order = 40;
   static constexpr int max_iterations = 10000;

@@ -29,9 +29,14 @@ class BasicPlant {
   /// Validates every sensor and actuator against the chain; throws invalid_argument naming
   /// the first that does not fit, as `<prefix>sensors/<i>/...` or `<prefix>actuators/<k>/...`
   /// (a spec passes prefix "/" so that the names are JSON pointers).
-  /// \param chain the arm
-  /// \param sensors the outputs y, in order (may be empty: an arm to analyse only)
-  /// \param actuators the inputs u, in order (may be empty)
+  /// \param chain the arm (lengths, stiffnesses and masses in one consistent set of units)
+  /// \param sensors the outputs y, in order (may be empty: an arm to analyse only); each reads a
+  ///   joint angle (rad) or rate (rad/time), or a deflection (length) or slope (rad) at a point
+  /// \param actuators the inputs u, in order (may be empty): joint torques (force x length) or
+  ///   point forces (force)
+  /// \param prefix put before every field name in a message ("/" for a spec: JSON pointers)
+  /// \return (constructor) the validated, immutable plant
+  /// \throws invalid_argument naming the first sensor or actuator that does not fit the chain
   /// \code
   /// const Plant plant(arm, {{SensorKind::joint_angle, 1}, {SensorKind::joint_rate, 1}},
   ///                   {{ActuatorKind::joint_torque, 1}});

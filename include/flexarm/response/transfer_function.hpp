@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "flexarm/detail/block_system.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/plant/plant.hpp"
 
@@ -23,7 +24,8 @@ namespace detail {
 
 /// G(s), or nothing when s is an eigenvalue of the chain to working precision (the block
 /// system is singular: a zero pivot, a non-finite solution, or a solution grown past
-/// 1 / (16 eps) relative to the data).
+/// Tolerances::pole_growth, 1 / (16 eps), relative to the data). The numerical fact is an
+/// empty optional, not an exception: build_modal_model moves its sample point instead.
 template <class Scalar>
 std::optional<ComplexMatrix<Scalar>> try_transfer_function(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
   using std::sqrt;
@@ -35,7 +37,7 @@ std::optional<ComplexMatrix<Scalar>> try_transfer_function(const BasicPlant<Scal
   // max |.| from max |.|^2: one sqrt, not a hypot per entry
   const Scalar growth = sqrt(x.cwiseAbs2().maxCoeff()) * sys.max_abs_entry() /
                         std::max(sqrt(rhs.cwiseAbs2().maxCoeff()), std::numeric_limits<Scalar>::min());
-  if (lu.first_zero_pivot() >= 0 || !x.allFinite() || !(growth < Scalar(1) / (Scalar(16) * NumericTraits<Scalar>::epsilon())))
+  if (lu.first_zero_pivot() >= 0 || !x.allFinite() || !(growth < Tolerances<Scalar>::pole_growth()))
     return std::nullopt;
   ComplexMatrix<Scalar> g(plant.outputs(), plant.inputs());
   for (int k = 0; k < plant.inputs(); ++k) {

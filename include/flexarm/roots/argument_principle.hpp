@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
 
@@ -13,8 +14,11 @@ namespace flexarm {
 
 template <class Scalar>
 struct RootCount {
-  int count = 0;          ///< zeros inside the contour, with multiplicity
-  bool reliable = false;  ///< false if the contour could not be resolved (a zero on it)
+  int count = 0;  ///< zeros inside the contour, with multiplicity (meaningful when converged)
+  /// converged: the winding was resolved to an integer; failed: a zero (or a non-finite value)
+  /// on the contour, or a winding that is not an integer; max_iterations: an interval still
+  /// jumped by more than max_phase_step after max_depth bisections.
+  Status status = Status::failed;
   int evaluations = 0;
 };
 
@@ -31,6 +35,9 @@ struct RootCountOptions {
 /// the circle. The phase is tracked with adaptive bisection wherever it changes by more than
 /// max_phase_step between samples. f returns ScaledComplex (only the mantissa's phase is used,
 /// the positive scale factor does not change it).
+///
+/// \return the count and Status::converged, or a status saying why the contour could not be
+///   resolved (then `count` is not to be used); never throws for an unresolved contour.
 ///
 /// conjugate_symmetric: f(conj s) = conj f(s) and the centre is real, so the winding over the
 /// whole circle is twice that over the upper half (half the evaluations).
@@ -81,11 +88,12 @@ RootCount<Scalar> count_roots_in_disc(F&& f, Complex<Scalar> center, Scalar radi
       }
       if (iv.depth >= options.max_depth) {
         ok = false;
+        out.status = Status::max_iterations;
         break;
       }
       const Scalar m = (iv.a + iv.b) / 2;
       const C vm = at(m);
-      if (vm == C(0) || !std::isfinite(static_cast<double>(abs(vm)))) {
+      if (vm == C(0) || !detail::is_finite(abs(vm))) {
         ok = false;
         break;
       }
@@ -98,10 +106,12 @@ RootCount<Scalar> count_roots_in_disc(F&& f, Complex<Scalar> center, Scalar radi
   if (!ok) return out;
   Scalar total = conjugate_symmetric ? Scalar(2) * winding : winding;
   const Scalar turns = total / (Scalar(2) * pi);
-  out.count = static_cast<int>(std::lround(static_cast<double>(turns)));
+  using std::lround;
+  out.count = static_cast<int>(lround(turns));
   // with conjugate symmetry f is real on the axis, so the half winding is a multiple of pi
   // a negative count is impossible for an analytic f: the contour was under-sampled
-  out.reliable = abs(turns - Scalar(out.count)) < Scalar(0.1) && out.count >= 0;
+  const bool integral = abs(turns - Scalar(out.count)) < detail::Tolerances<Scalar>::winding_integrality();
+  out.status = integral && out.count >= 0 ? Status::converged : Status::failed;
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
 
@@ -41,7 +42,7 @@ struct MullerResult {
 /// three values are brought to a common scale before the divided differences, so f may be of any
 /// magnitude. Where the parabola degenerates, a secant step is taken.
 /// Stopping rules: |step| <= relative_tolerance |s| + absolute_tolerance (converged); f(s) == 0
-/// exactly (converged); once |step| < 1e-9 |s|, a step that fails to shrink means rounding noise
+/// exactly (converged); once |step| < 1e-9 |s| (Tolerances::muller_noise_floor), a step that fails to shrink means rounding noise
 /// has been reached (converged); non-finite values (failed); an iterate beyond max_distance of
 /// x2 (diverged); max_iterations (max_iterations).
 template <class Scalar, class F>
@@ -89,7 +90,7 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
       step *= options.max_step / abs(step);
     const C x3 = x2 + step;
     const Scalar size = abs(step);
-    if (!std::isfinite(static_cast<double>(abs(x3)))) {
+    if (!detail::is_finite(abs(x3))) {
       result.root = x2;
       result.status = Status::failed;
       return result;
@@ -105,8 +106,7 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
     g1 = g2;
     x2 = x3;
     g2 = f(x2);
-    if (!std::isfinite(static_cast<double>(abs(g2.mantissa))) ||
-        !std::isfinite(static_cast<double>(g2.log_scale))) {
+    if (!detail::is_finite(abs(g2.mantissa)) || !detail::is_finite(g2.log_scale)) {
       result.root = x1;
       result.status = Status::failed;
       return result;
@@ -118,7 +118,7 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
       result.status = Status::converged;
       return result;
     }
-    if (size < Scalar(1e-9) * scale && size >= previous_step) {
+    if (size < detail::Tolerances<Scalar>::muller_noise_floor() * scale && size >= previous_step) {
       result.status = Status::converged;  // at the rounding-noise floor of f
       return result;
     }

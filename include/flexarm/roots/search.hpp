@@ -1,14 +1,23 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief The first N eigenvalues of a chain: seeded Muller with deflation, certified by a count.
+///
+/// The search is a short driver (EigenvalueSearch::run) over named steps, as Spectra's
+/// compute() is: roots at the origin are counted and divided out (deflation), Muller runs are
+/// seeded along the axes and, if the count demands, on a polar grid (seeding), and the roots
+/// found are certified by an argument-principle count between the N-th root and the next
+/// (certification). Every threshold is named in detail/tolerances.hpp.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "flexarm/chain/characteristic.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/roots/argument_principle.hpp"
 #include "flexarm/roots/muller.hpp"
 #include "flexarm/roots/root_order.hpp"
@@ -20,6 +29,8 @@ struct Root {
   Complex<Scalar> value;
   /// Dimensionless residual of the characteristic function at the root (CharacteristicValue::relative).
   Scalar residual = 0;
+  /// Muller iterations of the run that found the root (its conjugate shares them); 0 for a
+  /// root at s = 0, which is counted by the argument principle, not iterated to.
   int iterations = 0;
 };
 
@@ -29,9 +40,10 @@ struct RootSet {
   Status status = Status::failed;
   /// Roots found and roots counted (argument principle) in |s| < radius; certified when equal.
   int found_in_disc = 0;
-  int counted_in_disc = -1;
+  /// The count, or nothing when the contour could not be resolved (or none was drawn).
+  std::optional<int> counted_in_disc;
   Scalar radius = 0;
-  bool certified = false;
+  bool certified = false;  ///< found_in_disc == counted_in_disc (then status is converged)
   int evaluations = 0;
   std::string message;
 };
@@ -68,243 +80,375 @@ Scalar beta_growth(const BasicChain<Scalar>& chain) {
 }
 
 /// The found roots (upper members) with their conjugates and the zero root's multiplicity, in
-/// the order of RootOrder.
+/// the order of RootOrder; each carries the iterations of the run that found it.
 template <class Scalar>
-std::vector<Complex<Scalar>> with_conjugates(const std::vector<Complex<Scalar>>& upper, int zero_multiplicity) {
-  std::vector<Complex<Scalar>> all(static_cast<std::size_t>(zero_multiplicity), Complex<Scalar>(0));
+std::vector<Root<Scalar>> with_conjugates(const std::vector<Root<Scalar>>& upper, int zero_multiplicity) {
+  std::vector<Root<Scalar>> all(static_cast<std::size_t>(zero_multiplicity), Root<Scalar>{Complex<Scalar>(0), 0, 0});
   for (const auto& r : upper) {
     all.push_back(r);
-    if (r.imag() != Scalar(0)) all.push_back(std::conj(r));
+    if (r.value.imag() != Scalar(0)) all.push_back({std::conj(r.value), 0, r.iterations});
   }
-  sort_roots(all);
+  std::sort(all.begin(), all.end(),
+            [](const Root<Scalar>& a, const Root<Scalar>& b) { return RootOrder<Scalar>::before(a.value, b.value); });
   return all;
 }
 
-}  // namespace detail
-
-/// The first N eigenvalues (roots of det P_h(s), eq. 8) of a chain by magnitude.
-///
-/// Method: Muller runs seeded along the imaginary axis (where lightly damped modes lie), along the
-/// real axis (overdamped and unstable real roots) and, if the count demands, on a polar grid of
-/// the upper half plane; each run deflates the nearby roots already found so that it cannot return
-/// to them. Roots of real chains come in conjugate pairs, so only Im s >= 0 is searched. Roots at
-/// s = 0 are counted by the argument principle in a tiny disc and divided out exactly. The result
-/// is certified when the argument principle counts as many roots in |s| < R as were found, with R
-/// between the N-th root and the next.
-///
-/// find_eigenvalues_of runs the same search on another formulation of the characteristic
-/// function f: Complex -> ScaledComplex (the benchmark uses it for the plain product); the
-/// chain supplies the frequency scale of the seeds and the reported residuals.
-template <class Scalar, class F>
-RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& characteristic_function,
-                                    const RootSearchOptions<Scalar>& options = {}) {
+/// f(s) / (s^z prod over `nearby` of (s - r)(s - conj r)): the found roots divided out of the
+/// characteristic function. The factors are multiplied (a conjugate pair is one product,
+/// (s - Re r)^2 + (Im r)^2) and divided once; the product is rescaled by a power of two whenever
+/// it leaves [2^-e, 2^e] (Tolerances::rescale_exponent), so it can neither overflow nor
+/// underflow, and the scale goes into the log scale.
+template <class Scalar>
+ScaledComplex<Scalar> deflate(ScaledComplex<Scalar> v, const Complex<Scalar>& s, int zero_multiplicity,
+                              const std::vector<Root<Scalar>>& nearby) {
   using std::abs;
-  using std::log;
-  using std::pow;
+  using std::frexp;
+  using std::ldexp;
   using C = Complex<Scalar>;
-  FLEXARM_CHECK(options.count >= 1, "count", "must be at least 1");
-  const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
-  RootSet<Scalar> out;
-  auto raw = [&](const C& s) {
-    ++out.evaluations;
-    return characteristic_function(s);
+  constexpr int limit = Tolerances<Scalar>::rescale_exponent();
+  constexpr Scalar high = power_of_two<Scalar>(limit), low = power_of_two<Scalar>(-limit);
+  C product(1);
+  int exponent = 0;  // product x 2^exponent is the true product
+  auto multiply = [&](const C& d) {
+    product *= d;
+    const Scalar size = std::max(abs(product.real()), abs(product.imag()));
+    if (size > high || (size < low && size > Scalar(0))) {
+      int e = 0;
+      frexp(size, &e);
+      product = C(ldexp(product.real(), -e), ldexp(product.imag(), -e));
+      exponent += e;
+    }
   };
-
-  const Scalar g = detail::beta_growth(chain);
-  // omega at mode count phi; chains without beams get a unit scale and log-spaced seeds
-  auto omega_at = [&](Scalar phi) { return g > 0 ? pow(pi * phi / g, Scalar(2)) : pow(Scalar(10), phi - Scalar(3)); };
-  const Scalar omega1 = omega_at(Scalar(0.5));
-  // seeds are spaced from omega1 (zero or inf would never end the real-axis sweep); validated
-  // beams keep it inside the range (BasicBeam::max_frequency_decades)
-  FLEXARM_CHECK(std::isfinite(static_cast<double>(omega1)) && omega1 > 0, "chain",
-                "the frequency scale of the chain's beams (" << omega1 << " rad/s) is out of range");
-
-  // roots at the origin: exact zero of D(0), multiplicity from a count in a tiny disc
-  int zero_multiplicity = 0;
-  {
-    const auto d0 = characteristic(chain, C(0));
-    if (d0.value.mantissa == C(0) || d0.relative < Scalar(64) * NumericTraits<Scalar>::epsilon() ||
-        characteristic_function(C(0)).mantissa == C(0)) {
-      const auto c = count_roots_in_disc<Scalar>(raw, C(0), omega1 * Scalar(1e-7), true);
-      zero_multiplicity = c.reliable ? c.count : 0;
+  for (int k = 0; k < zero_multiplicity; ++k) multiply(s);
+  for (const auto& root : nearby) {
+    const C r = root.value;
+    if (r.imag() == Scalar(0)) {
+      multiply(s - r);
+    } else {
+      const C d = s - r.real();
+      multiply(d * d + r.imag() * r.imag());
     }
   }
-  std::vector<C> found;  // upper half plane and real axis, excluding the origin
-  // f(s) / (s^z prod over `nearby` of (s - r)(s - conj r)): the found roots divided out. The
-  // factors are multiplied (a conjugate pair is one product, (s - Re r)^2 + (Im r)^2) and divided
-  // once; the product is rescaled by a power of two whenever it leaves [2^-300, 2^300], so it can
-  // neither overflow nor underflow, and the scale goes into the log scale.
-  auto deflated = [&](const C& s, const std::vector<C>& nearby) {
-    ScaledComplex<Scalar> v = raw(s);
-    C product(1);
-    int exponent = 0;  // product x 2^exponent is the true product
-    auto multiply = [&](const C& d) {
-      product *= d;
-      const Scalar size = std::max(abs(product.real()), abs(product.imag()));
-      if (size > Scalar(0x1p300) || (size < Scalar(0x1p-300) && size > Scalar(0))) {
-        int e = 0;
-        std::frexp(static_cast<double>(size), &e);
-        product = C(std::ldexp(product.real(), -e), std::ldexp(product.imag(), -e));
-        exponent += e;
-      }
-    };
-    for (int k = 0; k < zero_multiplicity; ++k) multiply(s);
-    for (const C& r : nearby) {
-      if (r.imag() == Scalar(0)) {
-        multiply(s - r);
-      } else {
-        const C d = s - r.real();
-        multiply(d * d + r.imag() * r.imag());
-      }
-    }
-    v.mantissa /= product;
-    v.log_scale -= Scalar(exponent) * Scalar(0.69314718055994530941723212145817657L);
-    return v;
-  };
-  auto is_new = [&](const C& r) {
-    for (const C& q : found)
-      if (abs(r - q) <= options.duplicate_tolerance * std::max(abs(r), omega1 * Scalar(1e-12))) return false;
-    return true;
-  };
-  // One Muller run from `seed`, deflated by the roots found so far within its range (so it cannot
-  // return to one) and confined to |s - seed| <= reach: each seed covers its own neighbourhood, and a run that
-  // wanders off to another seed's roots stops at once instead of converging far away.
-  std::vector<C> nearby;
-  auto run_from = [&](const C& seed, const C& direction, Scalar h, Scalar reach) {
-    // roots beyond twice the reach cannot be reached and barely shape f near the seed
-    nearby.clear();
-    for (const C& r : found)
-      if (abs(r - seed) <= Scalar(2) * reach || abs(std::conj(r) - seed) <= Scalar(2) * reach) nearby.push_back(r);
-    auto f = [&](const C& s) { return deflated(s, nearby); };
-    MullerOptions<Scalar> muller_options = options.muller;
-    if (muller_options.max_distance == Scalar(0)) muller_options.max_distance = reach;
-    auto r = muller<Scalar>(f, seed - h * direction, seed + h * direction, seed, muller_options);
-    if (r.status != Status::converged) return;
-    C root = r.root;
-    // a genuine root: |f| there is far below |f| a little way off (rules out Muller stopping on
-    // rounding noise where f is flat, e.g. seeds very close to a non-root origin)
-    {
-      const Scalar probe = Scalar(1e-4) * std::max(abs(root), omega1 * Scalar(1e-9));
-      const auto v0 = f(root), vp = f(root + probe), vm = f(root - probe);
-      auto rel = [&](const ScaledComplex<Scalar>& v) { return abs(v.mantissa) * std::exp(v.log_scale - vp.log_scale); };
-      if (!(rel(v0) <= Scalar(1e-5) * std::max(rel(vp), rel(vm)))) return;
-    }
-    if (root.imag() < 0) root = std::conj(root);
-    if (abs(root.imag()) <= options.real_tolerance * abs(root)) root = C(root.real(), 0);
-    if (abs(root) <= omega1 * Scalar(1e-12) && zero_multiplicity > 0) return;
-    if (is_new(root)) found.push_back(root);
-  };
+  v.mantissa /= product;
+  v.log_scale -= Scalar(exponent) * Scalar(0.69314718055994530941723212145817657L);
+  return v;
+}
 
-  Scalar phi_max = Scalar(options.count) / 2 + Scalar(3);
-  int seeded_to = 0;  // seeds j/2 for j <= seeded_to have been run
-  bool grid_done = false;
-  for (int round = 0; round < options.max_rounds; ++round) {
+/// The search's state and its named steps; find_eigenvalues_of runs it.
+template <class Scalar, class F>
+class EigenvalueSearch {
+ public:
+  using C = Complex<Scalar>;
+  using Tol = Tolerances<Scalar>;
+
+  EigenvalueSearch(const BasicChain<Scalar>& chain, F& characteristic_function, const RootSearchOptions<Scalar>& options)
+      : chain_(chain), f_(characteristic_function), options_(options), g_(beta_growth(chain)) {
+    FLEXARM_CHECK(options.count >= 1, "count", "must be at least 1");
+    omega1_ = omega_at(Scalar(0.5));
+    // seeds are spaced from omega1 (zero or inf would never end the real-axis sweep); validated
+    // beams keep it inside the range (BasicBeam::max_frequency_decades)
+    FLEXARM_CHECK(detail::is_finite(omega1_) && omega1_ > 0, "chain",
+                  "the frequency scale of the chain's beams (" << omega1_ << " rad/s) is out of range");
+    phi_max_ = Scalar(options.count) / 2 + Scalar(3);
+  }
+
+  /// The driver: deflate the origin, then rounds of seeding, each followed by an attempt to
+  /// certify; a round that finds too few roots widens the seeds, one that cannot certify
+  /// densifies them once (a polar grid) and then widens.
+  RootSet<Scalar> run() {
+    deflate_origin();
+    for (int round = 0; round < options_.max_rounds; ++round) {
+      if (!seed_round()) break;
+      const std::vector<Root<Scalar>> all = with_conjugates(found_, zero_multiplicity_);
+      if (certify_finite_spectrum(all)) return std::move(out_);
+      if (static_cast<int>(all.size()) <= options_.count) {
+        phi_max_ *= Scalar(1.5);
+        continue;
+      }
+      const std::size_t n = first_n_with_pairs(all);
+      if (n >= all.size()) {
+        phi_max_ *= Scalar(1.5);
+        continue;
+      }
+      if (certify_first(all, n)) return std::move(out_);
+      densify();
+    }
+    return report_uncertified();
+  }
+
+ private:
+  // --- evaluations -----------------------------------------------------------------------
+
+  ScaledComplex<Scalar> raw(const C& s) {
+    ++out_.evaluations;
+    return f_(s);
+  }
+  /// omega at mode count phi; chains without beams get a unit scale and log-spaced seeds
+  Scalar omega_at(Scalar phi) const {
+    using std::pow;
+    const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
+    return g_ > 0 ? pow(pi * phi / g_, Scalar(2)) : pow(Scalar(10), phi - Scalar(3));
+  }
+
+  // --- deflation ---------------------------------------------------------------------------
+
+  /// Roots at the origin: an exact zero of D(0), multiplicity from a count in a tiny disc.
+  void deflate_origin() {
+    const auto d0 = characteristic(chain_, C(0));
+    if (d0.value.mantissa == C(0) || d0.relative < Tol::zero_value() || f_(C(0)).mantissa == C(0)) {
+      const auto c = count_roots_in_disc<Scalar>([this](const C& s) { return raw(s); }, C(0), omega1_ * Tol::zero_disc(),
+                                                 true);
+      zero_multiplicity_ = c.status == Status::converged ? c.count : 0;
+    }
+  }
+
+  /// Whether r is a root not yet found (duplicate_tolerance relative to |r|).
+  bool is_new(const C& r) const {
+    using std::abs;
+    for (const auto& q : found_)
+      if (abs(r - q.value) <= options_.duplicate_tolerance * std::max(abs(r), omega1_ * Tol::origin_scale())) return false;
+    return true;
+  }
+
+  // --- seeding ------------------------------------------------------------------------------
+
+  /// One Muller run from `seed`, deflated by the roots found so far within its range (so it
+  /// cannot return to one) and confined to |s - seed| <= reach: each seed covers its own
+  /// neighbourhood, and a run that wanders off to another seed's roots stops at once instead
+  /// of converging far away. A genuine new root joins found_ (its upper member).
+  void run_from(const C& seed, const C& direction, Scalar h, Scalar reach) {
+    using std::abs;
+    // roots beyond twice the reach cannot be reached and barely shape f near the seed
+    nearby_.clear();
+    for (const auto& r : found_)
+      if (abs(r.value - seed) <= Scalar(2) * reach || abs(std::conj(r.value) - seed) <= Scalar(2) * reach)
+        nearby_.push_back(r);
+    auto f = [this](const C& s) { return deflate(raw(s), s, zero_multiplicity_, nearby_); };
+    MullerOptions<Scalar> muller_options = options_.muller;
+    if (muller_options.max_distance == Scalar(0)) muller_options.max_distance = reach;
+    const auto r = muller<Scalar>(f, seed - h * direction, seed + h * direction, seed, muller_options);
+    if (r.status != Status::converged || !is_genuine_root(f, r.root)) return;
+    C root = r.root;
+    if (root.imag() < 0) root = std::conj(root);
+    if (abs(root.imag()) <= options_.real_tolerance * abs(root)) root = C(root.real(), 0);
+    if (abs(root) <= omega1_ * Tol::origin_scale() && zero_multiplicity_ > 0) return;
+    if (is_new(root)) found_.push_back({root, 0, r.iterations});
+  }
+
+  /// A genuine root: |f| there is far below |f| a little way off (rules out Muller stopping on
+  /// rounding noise where f is flat, e.g. seeds very close to a non-root origin).
+  template <class G>
+  bool is_genuine_root(G& f, const C& root) const {
+    using std::abs;
+    using std::exp;
+    const Scalar probe = Tol::probe_step() * std::max(abs(root), omega1_ * Tol::probe_floor());
+    const auto v0 = f(root), vp = f(root + probe), vm = f(root - probe);
+    auto rel = [&](const ScaledComplex<Scalar>& v) { return abs(v.mantissa) * exp(v.log_scale - vp.log_scale); };
+    return rel(v0) <= Tol::root_contrast() * std::max(rel(vp), rel(vm));
+  }
+
+  /// One round of seeds up to mode count phi_max_: near the origin (first round only), along
+  /// the imaginary axis, along the real axis. False when the seed count would leave range.
+  bool seed_round() {
+    using std::ceil;
     // every round runs all seeds up to j_max: past kMaxImaginarySeeds (many rounds on a large
     // count) the search would not finish in reasonable time, and j_max must stay an int
-    if (!(2 * phi_max <= Scalar(detail::kMaxImaginarySeeds))) break;
-    const int j_max = static_cast<int>(std::ceil(static_cast<double>(2 * phi_max)));
-    if (seeded_to == 0) {
-      for (int k = 8; k >= 1; --k) {  // near the origin: soft joints and nearly rigid modes
-        const Scalar w = omega1 * pow(Scalar(10), Scalar(-k));
-        run_from(C(0, w), C(0, 1), w / 4, Scalar(10) * w);  // reach: up to the next decade's seed
-        run_from(C(-w, 0), C(1, 0), w / 4, Scalar(10) * w);
-      }
+    if (!(2 * phi_max_ <= Scalar(kMaxImaginarySeeds))) return false;
+    const int j_max = static_cast<int>(ceil(2 * phi_max_));
+    if (seeded_to_ == 0) seed_near_origin();
+    seed_imaginary_axis(j_max);
+    seed_real_axis(j_max);
+    seeded_to_ = std::max(seeded_to_, j_max);
+    return true;
+  }
+
+  /// Soft joints and nearly rigid modes: eight decades below omega1, on both axes.
+  void seed_near_origin() {
+    using std::pow;
+    for (int k = 8; k >= 1; --k) {
+      const Scalar w = omega1_ * pow(Scalar(10), Scalar(-k));
+      run_from(C(0, w), C(0, 1), w / 4, Scalar(10) * w);  // reach: up to the next decade's seed
+      run_from(C(-w, 0), C(1, 0), w / 4, Scalar(10) * w);
     }
-    for (int j = seeded_to + 1; j <= j_max; ++j) {
+  }
+
+  /// Lightly damped modes: seeds j/2 modes apart on the imaginary axis, past those already run.
+  void seed_imaginary_axis(int j_max) {
+    for (int j = seeded_to_ + 1; j <= j_max; ++j) {
       const Scalar w = omega_at(Scalar(j) / 2);
       const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
       // reach: damped roots of about this |s| too, but at most a few seeds' spacings
       run_from(C(0, w), C(0, 1), spacing / 4, std::min(w, Scalar(8) * spacing));
     }
-    // real roots (overdamped or unstable) are few: log-spaced seeds, four per decade
-    for (Scalar w = std::max(omega1, omega_at(Scalar(seeded_to) / 2)); w <= omega_at(Scalar(j_max) / 2);
+  }
+
+  /// Real roots (overdamped or unstable) are few: log-spaced seeds, four per decade, both signs.
+  void seed_real_axis(int j_max) {
+    for (Scalar w = std::max(omega1_, omega_at(Scalar(seeded_to_) / 2)); w <= omega_at(Scalar(j_max) / 2);
          w *= Scalar(1.7782794100389228)) {
       run_from(C(-w, 0), C(1, 0), w / 8, w);
       run_from(C(w, 0), C(1, 0), w / 8, w);
     }
-    seeded_to = std::max(seeded_to, j_max);
+  }
 
-    // order: magnitude, then imaginary part
-    std::vector<C> all = detail::with_conjugates(found, zero_multiplicity);
-    if (static_cast<int>(all.size()) <= options.count && g == Scalar(0) && !all.empty()) {
-      // a chain without beams has finitely many roots: certify all of them at once with a
-      // contour well beyond the largest
-      const Scalar radius = Scalar(4) * abs(all.back());
-      RootCountOptions<Scalar> count_options;
-      count_options.initial_samples = 64 + 16 * static_cast<int>(all.size());
-      const auto counted = count_roots_in_disc<Scalar>(raw, C(0), radius, true, count_options);
-      if (counted.reliable && counted.count == static_cast<int>(all.size())) {
-        out.radius = radius;
-        out.found_in_disc = out.counted_in_disc = counted.count;
-        out.certified = true;
-        out.status = Status::converged;
-        for (const C& r : all) out.roots.push_back({r, characteristic(chain, r).relative, 0});
-        out.message = "certified: the chain has " + std::to_string(all.size()) +
-                      " eigenvalues in all (no beams), found and counted in |s| < " + std::to_string(static_cast<double>(radius));
-        return out;
+  /// Missed roots (or an unresolved contour): a polar grid of the half disc the first time,
+  /// wider seeds after that.
+  void densify() {
+    if (grid_done_) {
+      phi_max_ *= Scalar(1.25);
+      return;
+    }
+    const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
+    for (int j = 1; j <= seeded_to_; ++j) {
+      using std::cos;
+      using std::sin;
+      const Scalar w = omega_at(Scalar(j) / 2);
+      const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
+      for (int a = 1; a <= 7; ++a) {
+        const Scalar angle = pi * Scalar(a) / Scalar(8);
+        run_from(w * C(cos(angle), sin(angle)), C(0, 1), spacing / 4, w / 2);
       }
     }
-    if (static_cast<int>(all.size()) <= options.count) {
-      phi_max *= Scalar(1.5);
-      continue;
-    }
-    // complete a conjugate pair cut by N, then put the contour halfway to the next magnitude
-    std::size_t n = static_cast<std::size_t>(options.count);
-    const Scalar tie = Scalar(1e-9);
-    while (n < all.size() && abs(abs(all[n]) - abs(all[n - 1])) <= tie * abs(all[n])) ++n;
-    if (n >= all.size()) {
-      phi_max *= Scalar(1.5);
-      continue;
-    }
-    const Scalar radius = (abs(all[n - 1]) + abs(all[n])) / 2;
+    grid_done_ = true;
+  }
+
+  // --- certification -------------------------------------------------------------------------
+
+  /// N, raised to complete a conjugate pair cut by N (magnitudes equal to the pair tolerance).
+  std::size_t first_n_with_pairs(const std::vector<Root<Scalar>>& all) const {
+    using std::abs;
+    std::size_t n = static_cast<std::size_t>(options_.count);
+    while (n < all.size() && abs(abs(all[n].value) - abs(all[n - 1].value)) <=
+                                 RootOrder<Scalar>::conjugate_tolerance() * abs(all[n].value))
+      ++n;
+    return n;
+  }
+
+  /// A chain without beams has finitely many roots: when no more than N were found, certify
+  /// all of them at once with a contour well beyond the largest.
+  bool certify_finite_spectrum(const std::vector<Root<Scalar>>& all) {
+    using std::abs;
+    if (!(static_cast<int>(all.size()) <= options_.count && g_ == Scalar(0) && !all.empty())) return false;
+    const Scalar radius = Scalar(4) * abs(all.back().value);
+    RootCountOptions<Scalar> count_options;
+    count_options.initial_samples = 64 + 16 * static_cast<int>(all.size());
+    const auto counted = count_roots_in_disc<Scalar>([this](const C& s) { return raw(s); }, C(0), radius, true, count_options);
+    if (!(counted.status == Status::converged && counted.count == static_cast<int>(all.size()))) return false;
+    out_.radius = radius;
+    out_.found_in_disc = counted.count;
+    out_.counted_in_disc = counted.count;
+    accept(all, all.size());
+    out_.message = "certified: the chain has " + std::to_string(all.size()) +
+                   " eigenvalues in all (no beams), found and counted in |s| < " + std::to_string(static_cast<double>(radius));
+    return true;
+  }
+
+  /// The first n roots are certified when the argument principle counts exactly n in a disc
+  /// whose radius lies halfway between the n-th root's magnitude and the next.
+  bool certify_first(const std::vector<Root<Scalar>>& all, std::size_t n) {
+    using std::abs;
+    using std::sqrt;
+    const Scalar radius = (abs(all[n - 1].value) + abs(all[n].value)) / 2;
     RootCountOptions<Scalar> count_options;
     // the phase winds once per root inside and about once per pi of beta_total along the arc
     // the arc term is capped before the cast: a radius set by a huge non-beam root (a stiff spring
     // on a tiny mass) would overflow the int; bisection still refines wherever the phase jumps
-    const double arc_samples = 4 * static_cast<double>(g) * std::sqrt(static_cast<double>(radius));
-    count_options.initial_samples =
-        32 + 4 * static_cast<int>(n) + (arc_samples < detail::kMaxArcSamples ? static_cast<int>(arc_samples) : detail::kMaxArcSamples);
-    const auto counted = count_roots_in_disc<Scalar>(raw, C(0), radius, true, count_options);
-    out.radius = radius;
-    out.found_in_disc = static_cast<int>(n);
-    out.counted_in_disc = counted.reliable ? counted.count : -1;
-    if (counted.reliable && counted.count == static_cast<int>(n)) {
-      out.certified = true;
-      out.status = Status::converged;
-      out.roots.clear();
-      for (std::size_t k = 0; k < n; ++k) {
-        const auto cv = characteristic(chain, all[k]);
-        out.roots.push_back({all[k], cv.relative, 0});
-      }
-      out.message = "certified: " + std::to_string(n) + " roots found and counted in |s| < " + std::to_string(static_cast<double>(radius));
-      return out;
-    }
-    // missed roots (or an unresolved contour): densify with a polar grid of the half disc
-    if (!grid_done) {
-      for (int j = 1; j <= seeded_to; ++j) {
-        const Scalar w = omega_at(Scalar(j) / 2);
-        const Scalar spacing = w - omega_at(Scalar(j - 1) / 2);
-        for (int a = 1; a <= 7; ++a) {
-          const Scalar angle = pi * Scalar(a) / Scalar(8);
-          run_from(w * C(std::cos(angle), std::sin(angle)), C(0, 1), spacing / 4, w / 2);
-        }
-      }
-      grid_done = true;
-    } else {
-      phi_max *= Scalar(1.25);
-    }
+    const Scalar arc_samples = Scalar(4) * g_ * sqrt(radius);
+    count_options.initial_samples = 32 + 4 * static_cast<int>(n) +
+                                    (arc_samples < Scalar(kMaxArcSamples) ? static_cast<int>(arc_samples) : kMaxArcSamples);
+    const auto counted = count_roots_in_disc<Scalar>([this](const C& s) { return raw(s); }, C(0), radius, true, count_options);
+    out_.radius = radius;
+    out_.found_in_disc = static_cast<int>(n);
+    out_.counted_in_disc = counted.status == Status::converged ? std::optional<int>(counted.count) : std::nullopt;
+    if (!(counted.status == Status::converged && counted.count == static_cast<int>(n))) return false;
+    accept(all, n);
+    out_.message = "certified: " + std::to_string(n) + " roots found and counted in |s| < " +
+                   std::to_string(static_cast<double>(radius));
+    return true;
   }
-  // not certified: report what was found, ordered, with the shortfall
-  std::vector<C> all = detail::with_conjugates(found, zero_multiplicity);
-  if (static_cast<int>(all.size()) > options.count) all.resize(static_cast<std::size_t>(options.count));
-  for (const C& r : all) out.roots.push_back({r, characteristic(chain, r).relative, 0});
-  out.status = Status::max_iterations;
-  out.message = "not certified after " + std::to_string(options.max_rounds) + " seeding rounds: found " +
-                std::to_string(out.found_in_disc) + " roots in |s| < " + std::to_string(static_cast<double>(out.radius)) +
-                ", the argument principle counts " + std::to_string(out.counted_in_disc);
-  return out;
+
+  /// The first n roots, with their residuals, as the certified result.
+  void accept(const std::vector<Root<Scalar>>& all, std::size_t n) {
+    out_.certified = true;
+    out_.status = Status::converged;
+    out_.roots.clear();
+    for (std::size_t k = 0; k < n; ++k) out_.roots.push_back(with_residual(all[k]));
+  }
+
+  Root<Scalar> with_residual(Root<Scalar> r) const {
+    r.residual = characteristic(chain_, r.value).relative;
+    return r;
+  }
+
+  /// Not certified: what was found, ordered, with the shortfall.
+  RootSet<Scalar> report_uncertified() {
+    std::vector<Root<Scalar>> all = with_conjugates(found_, zero_multiplicity_);
+    if (static_cast<int>(all.size()) > options_.count) all.resize(static_cast<std::size_t>(options_.count));
+    for (const auto& r : all) out_.roots.push_back(with_residual(r));
+    out_.status = Status::max_iterations;
+    out_.message = "not certified after " + std::to_string(options_.max_rounds) + " seeding rounds: found " +
+                   std::to_string(out_.found_in_disc) + " roots in |s| < " + std::to_string(static_cast<double>(out_.radius)) +
+                   ", the argument principle counts " +
+                   std::to_string(out_.counted_in_disc ? *out_.counted_in_disc : -1);
+    return std::move(out_);
+  }
+
+  const BasicChain<Scalar>& chain_;
+  F& f_;
+  const RootSearchOptions<Scalar>& options_;
+  const Scalar g_;
+  Scalar omega1_ = 0;
+  int zero_multiplicity_ = 0;
+  std::vector<Root<Scalar>> found_;   ///< upper half plane and real axis, excluding the origin
+  std::vector<Root<Scalar>> nearby_;  ///< the found roots deflated in the current run
+  Scalar phi_max_ = 0;                ///< seeds up to this mode count
+  int seeded_to_ = 0;                 ///< seeds j/2 for j <= seeded_to_ have been run
+  bool grid_done_ = false;
+  RootSet<Scalar> out_;
+};
+
+}  // namespace detail
+
+/// \brief The first N eigenvalues of a chain by another formulation of its characteristic
+/// function (the benchmark uses it for the plain product).
+///
+/// The same search as find_eigenvalues; the chain supplies the frequency scale of the seeds
+/// and the reported residuals.
+/// \param chain the arm
+/// \param characteristic_function f: Complex<Scalar> (1/time) -> ScaledComplex<Scalar>, zero
+///   exactly at the eigenvalues
+/// \param options count N and the search's options
+/// \return as find_eigenvalues
+template <class Scalar, class F>
+RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& characteristic_function,
+                                    const RootSearchOptions<Scalar>& options = {}) {
+  return detail::EigenvalueSearch<Scalar, std::remove_reference_t<F>>(chain, characteristic_function, options).run();
 }
 
+/// \brief The first N eigenvalues (roots of det P_h(s), eq. 8) of a chain by magnitude,
+/// certified by an argument-principle count.
+///
+/// Method: Muller runs seeded along the imaginary axis (where lightly damped modes lie), along
+/// the real axis (overdamped and unstable real roots) and, if the count demands, on a polar
+/// grid of the upper half plane; each run deflates the nearby roots already found so that it
+/// cannot return to them. Roots of real chains come in conjugate pairs, so only Im s >= 0 is
+/// searched. Roots at s = 0 are counted by the argument principle in a tiny disc and divided
+/// out exactly. The result is certified when the argument principle counts as many roots in
+/// |s| < R as were found, with R between the N-th root and the next.
+/// \param chain the arm (any units; the eigenvalues are in 1/time of those units)
+/// \param options N (`count`, default 10: a conjugate pair cut by N is completed, so up to
+///   N + 1 roots come back) and the search's tolerances
+/// \return the roots by |s|, then Im s (conjugates adjacent), each with its dimensionless
+///   residual and Muller iterations; `certified` and Status::converged when the count agrees,
+///   otherwise Status::max_iterations and a message saying what was found and counted.
+///   Non-convergence is reported, never thrown.
+/// \throws invalid_argument if count < 1 or the chain's frequency scale is out of range
+/// \code
+/// const Chain arm({RotaryJoint{}, Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
+/// const RootSet<double> roots = find_eigenvalues(arm, {});  // the first 10 by |s|
+/// if (roots.certified)
+///   for (const auto& r : roots.roots) std::cout << r.value << " (rad/s)\n";
+/// \endcode
 template <class Scalar>
 RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSearchOptions<Scalar>& options = {}) {
   return find_eigenvalues_of(
