@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "flexarm/io/report.hpp"
+#include "flexarm/io/spec.hpp"
 
 #include <catch2/catch.hpp>
 

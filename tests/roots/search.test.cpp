@@ -44,8 +44,8 @@ TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e
 }
 
 TEST_CASE("every root carries the Muller iterations of the run that found it", "[roots][search]") {
-  // A free-free beam on a joint spring: a rigid-body double root at s = 0 (counted, never
-  // iterated to: 0 iterations) and flexible pairs (each found by one Muller run, which takes at
+  // A free-free beam: s = 0 four times, its two rigid-body modes (counted, never iterated
+  // to: 0 iterations; certification.test.cpp checks the multiplicity), and flexible pairs (each found by one Muller run, which takes at
   // least one step and at most max_iterations). The runs are internal to the search, so the
   // bounds are the check: a field left unfilled (always 0) fails the lower bound.
   const Chain free_free({Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
@@ -68,5 +68,5 @@ TEST_CASE("every root carries the Muller iterations of the run that found it", "
     if (i + 1 < roots.roots.size() && roots.roots[i + 1].value == std::conj(r.value) && r.value.imag() != 0)
       CHECK(roots.roots[i + 1].iterations == r.iterations);
   }
-  CHECK(zero >= 2);  // translation and rotation of the free-free beam
+  CHECK(zero == 4);
 }
