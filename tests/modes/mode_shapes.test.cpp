@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flexarm/analysis/analysis.hpp"
 #include "flexarm/modes/mode_shape.hpp"
 
 using namespace flexarm;
@@ -129,4 +130,22 @@ TEST_CASE("a chain with a free joint has one rigid-body shape per free motion", 
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(coefficients);
     CHECK(svd.singularValues()(2) / svd.singularValues()(0) > 1e-2);
   }
+}
+
+TEST_CASE("analyze reports each rigid-body motion once, not the same shape per root at 0", "[modes][rigid][analysis]") {
+  const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
+  AnalysisOptions options;
+  options.eigenvalues = 6;
+  options.mode_shapes = 3;
+  options.points_per_element = 11;
+  const auto result = analyze(beam, options);
+  REQUIRE(result.roots.certified);
+  for (int k = 0; k < 4; ++k) REQUIRE(result.roots.roots[static_cast<std::size_t>(k)].value == complex(0));  // two motions, two roots each
+  REQUIRE(result.modes.size() == 3);
+  CHECK(result.mode_eigenvalue == std::vector<std::size_t>{0, 1, 4});
+  // the two at 0 are independent (translation and rotation span them), the third is elastic:
+  // beta L = 4.730040744862704 (cos bL cosh bL = 1)
+  const auto a = affine_fit(result.modes[0]), b = affine_fit(result.modes[1]);
+  CHECK(std::abs(a.a * b.b - a.b * b.a) > 1e-2);
+  CHECK(result.modes[2].eigenvalue.imag() == Approx(4.730040744862704 * 4.730040744862704).epsilon(1e-13));
 }

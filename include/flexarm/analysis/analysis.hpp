@@ -63,11 +63,22 @@ BasicAnalysisResult<Scalar> analyze(const BasicChain<Scalar>& chain, const Analy
   search.count = std::max(options.eigenvalues, 2 * options.mode_shapes);
   out.roots = find_eigenvalues(chain, search);
   upper_member_first<Scalar>(out.roots.roots, [](const Root<Scalar>& r) { return r.value; });
-  for (std::size_t i = 0; i < out.roots.roots.size() && static_cast<int>(out.modes.size()) < options.mode_shapes; ++i) {
-    const Complex<Scalar> s = out.roots.roots[i].value;
+  const auto& roots = out.roots.roots;
+  for (std::size_t i = 0, run = 1; i < roots.size() && static_cast<int>(out.modes.size()) < options.mode_shapes; i += run) {
+    const Complex<Scalar> s = roots[i].value;
+    for (run = 1; i + run < roots.size() && roots[i + run].value == s;) ++run;
     if (s.imag() < 0) continue;  // the conjugate of the previous mode
-    out.modes.push_back(mode_shape(chain, s, options.points_per_element));
-    out.mode_eigenvalue.push_back(i);
+    if (run == 1) {
+      out.modes.push_back(mode_shape(chain, s, options.points_per_element));
+      out.mode_eigenvalue.push_back(i);
+      continue;
+    }
+    // a repeated root (s = 0 of rigid-body motions): its independent shapes, once each
+    const auto shapes = mode_shapes(chain, s, options.points_per_element);
+    for (std::size_t k = 0; k < shapes.size() && k < run && static_cast<int>(out.modes.size()) < options.mode_shapes; ++k) {
+      out.modes.push_back(shapes[k]);
+      out.mode_eigenvalue.push_back(i + k);
+    }
   }
   return out;
 }

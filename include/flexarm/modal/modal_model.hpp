@@ -144,7 +144,7 @@ template <class Scalar>
 int zero_multiplicity(const BasicChain<Scalar>& chain) {
   const auto d = [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).value; };
   const auto count = count_roots_in_disc<Scalar>(d, Complex<Scalar>(0), Scalar(1e-7) * frequency_scale(chain) / Scalar(4), true);
-  FLEXARM_CHECK(count.reliable, "eigenvalues", "the roots at s = 0 could not be counted (a root on the counting circle)");
+  FLEXARM_CHECK(count.status == Status::converged, "eigenvalues", "the roots at s = 0 could not be counted (a root on the counting circle)");
   return count.count;
 }
 
