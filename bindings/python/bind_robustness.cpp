@@ -272,13 +272,15 @@ Chain
 
   m.def(
       "check_closed_loop",
-      [](const Chain& chain, const std::vector<complex>& targets, const Options& options, int count) {
+      [](const Chain& chain, const std::vector<complex>& targets, const Options& options, int count,
+         std::vector<complex> seeds) {
         py::gil_scoped_release release;
         RootSearchOptions<double> search;
         search.count = count;
+        search.seeds = std::move(seeds);
         return check_closed_loop(chain, complete_conjugates(targets), options, search);
       },
-      arg("chain"), arg("targets"), arg("options") = Options{}, arg("count") = 8, R"doc(
+      arg("chain"), arg("targets"), arg("options") = Options{}, arg("count") = 8, arg("seeds") = std::vector<complex>{}, R"doc(
 The closed loop of a chain with its gains as they are: certified roots, the verdict against the
 targets, the dominant poles, the worst damping ratio and the smallest decay rate. Runs with the
 GIL released.
@@ -292,6 +294,9 @@ targets : sequence of complex
 options : VerdictOptions, optional
 count : int, optional
     Roots searched (default 8, the design's check_modes).
+seeds : sequence of complex, optional
+    Roots of a neighbouring chain (the previous point of a sweep): the search starts from them
+    and is certified all the same, in fewer evaluations.
 
 Returns
 -------

@@ -39,9 +39,14 @@ def fingerprint(result: fa.SweepResult) -> tuple[str, str, dict[str, bytes]]:
     return repr(result.records), result.to_json(), arrays
 
 
+# Records are bit-identical for the same chunks: a chunk's points seed each other's root
+# searches, so every comparison of executors below runs the same chunking.
+CHUNK = 2
+
+
 @pytest.fixture(scope="module")
 def in_process(study: fa.Study) -> fa.SweepResult:
-    return fa.sweep(study, payload_points())
+    return fa.sweep(study, payload_points(), chunk_size=CHUNK)
 
 
 # ---- points ----------------------------------------------------------------------------------
@@ -162,10 +167,24 @@ def test_results_as_json_and_parquet(in_process: fa.SweepResult, tmp_path) -> No
     assert json.loads(table.schema.metadata[b"parameters"]) == [MASS, INERTIA]
 
 
-def test_progress_bar_and_chunks_do_not_change_the_records(study: fa.Study, in_process: fa.SweepResult) -> None:
+def test_progress_bar_does_not_change_the_records(study: fa.Study, in_process: fa.SweepResult) -> None:
     pytest.importorskip("tqdm")
-    again = fa.sweep(study, payload_points(), progress=True, chunk_size=3)
+    again = fa.sweep(study, payload_points(), progress=True, chunk_size=CHUNK)
     assert fingerprint(again) == fingerprint(in_process)
+
+
+def test_other_chunks_seed_differently_but_find_the_same_poles(study: fa.Study, in_process: fa.SweepResult) -> None:
+    # chunks of 1 (no seeding) and of 3: every root certified either way, equal to rounding
+    # (each run polishes to Muller's stopping rule: a few eps relative), the same verdicts
+    for size in (1, 3):
+        other = fa.sweep(study, payload_points(), chunk_size=size)
+        for a, b in zip(other, in_process):
+            assert a.ok == b.ok
+            if not a.ok:
+                continue
+            assert a.certified and b.certified
+            assert a.specification_met == b.specification_met
+            np.testing.assert_allclose(np.array(a.poles), np.array(b.poles), rtol=1e-13, atol=0)
 
 
 class CountingExecutor(cf.ThreadPoolExecutor):
@@ -195,7 +214,8 @@ def test_submission_is_bounded(study: fa.Study, in_process: fa.SweepResult) -> N
         result = fa.sweep(study, payload_points(), executor, chunk_size=1, max_in_flight=2)
     assert executor.submitted == 8  # one task per point
     assert executor.most <= 2  # never more than max_in_flight at once
-    assert fingerprint(result) == fingerprint(in_process)  # threads: the same records
+    # threads: the same records as in-process with the same chunks
+    assert fingerprint(result) == fingerprint(fa.sweep(study, payload_points(), chunk_size=1))
 
 
 # ---- other processes -------------------------------------------------------------------------
@@ -203,7 +223,7 @@ def test_submission_is_bounded(study: fa.Study, in_process: fa.SweepResult) -> N
 
 def test_process_pool_gives_bit_identical_records(study: fa.Study, in_process: fa.SweepResult) -> None:
     with cf.ProcessPoolExecutor(max_workers=2) as executor:
-        result = fa.sweep(study, payload_points(), executor, chunk_size=2)
+        result = fa.sweep(study, payload_points(), executor, chunk_size=CHUNK)
     assert fingerprint(result) == fingerprint(in_process)
 
 
@@ -212,7 +232,7 @@ def test_dask_local_cluster_gives_bit_identical_records(study: fa.Study, in_proc
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster, distributed.Client(cluster) as client:
-        result = fa.sweep(study, payload_points(), client.get_executor(), chunk_size=2)
+        result = fa.sweep(study, payload_points(), client.get_executor(), chunk_size=CHUNK)
     assert fingerprint(result) == fingerprint(in_process)
 
 

@@ -436,7 +436,9 @@ def _verdict_fields(v: Any) -> dict[str, Any]:
     }
 
 
-def _run_point(study: Study, names: tuple[str, ...], index: int, values: tuple[float, ...]) -> SweepRecord:
+def _run_point(
+    study: Study, names: tuple[str, ...], index: int, values: tuple[float, ...], seeds: Sequence[complex] = ()
+) -> SweepRecord:
     try:
         document = json.loads(study.spec)
         for name, value in zip(names, values):
@@ -457,7 +459,7 @@ def _run_point(study: Study, names: tuple[str, ...], index: int, values: tuple[f
             d = spec.design
             count = study.count if study.count is not None else max(d.model_order + 2, d.check_modes)
             options = _core.VerdictOptions(study.target_tolerance, d.stability_margin, d.light_damping)
-            check = _core.check_closed_loop(spec.chain, list(d.targets), options, count)
+            check = _core.check_closed_loop(spec.chain, list(d.targets), options, count, list(seeds))
             roots = check.roots
             poles = tuple(complex(r.value) for r in roots.roots)
             joint = spec.chain.joint(spec.actuators[0].element) if spec.actuators else None
@@ -499,8 +501,18 @@ def _track(poles: Sequence[complex], targets: Sequence[complex]) -> tuple[comple
 
 
 def _run_chunk(study: Study, names: tuple[str, ...], chunk: list[tuple[int, tuple[float, ...]]]) -> list[SweepRecord]:
-    """One task: the points of a chunk, in order (a top-level function, so that it pickles)."""
-    return [_run_point(study, names, i, v) for i, v in chunk]
+    """One task: the points of a chunk, in order (a top-level function, so that it pickles).
+
+    In a fixed-gain check each point's root search starts from the previous point's poles
+    (neighbours seed neighbours; every point is still certified). The chunks are the same
+    whatever the executor, so the records are too."""
+    records: list[SweepRecord] = []
+    seeds: tuple[complex, ...] = ()
+    for i, v in chunk:
+        record = _run_point(study, names, i, v, seeds)
+        seeds = record.poles if record.ok and study.kind == "check" else ()
+        records.append(record)
+    return records
 
 
 # ---- results ---------------------------------------------------------------------------------
@@ -654,6 +666,10 @@ def _workers(executor: cf.Executor) -> int:
     return int(n) if isinstance(n, int) and n > 0 else (os.cpu_count() or 1)
 
 
+#: Consecutive points per task; they seed each other's root searches (see sweep).
+DEFAULT_CHUNK_SIZE = 16
+
+
 def sweep(
     study: Study,
     points: Points,
@@ -675,8 +691,9 @@ def sweep(
         None runs in this process; a ``ProcessPoolExecutor`` uses the machine's cores; a Dask
         ``distributed.Client(...).get_executor()`` runs on a cluster.
     chunk_size : int, optional
-        Points per task (default: 1 in-process; else ``n / (4 workers)``, at most 64), so that
-        the per-task cost of an executor is spread over several points.
+        Consecutive points per task (default 16, whatever the executor: a chunk's points seed
+        each other's root searches, so the same chunks give bit-identical records anywhere), so
+        that the per-task cost of an executor is spread over several points.
     max_in_flight : int, optional
         Tasks submitted but not finished (default 2 per worker): never all at once.
     progress : bool, optional
@@ -699,18 +716,18 @@ def sweep(
         except ImportError:
             bar = None
     records: list[SweepRecord | None] = [None] * n
+    size = max(1, DEFAULT_CHUNK_SIZE if chunk_size is None else chunk_size)
     try:
         if executor is None:
-            for chunk in _chunks(values, 1 if chunk_size is None else max(1, chunk_size)):
+            for chunk in _chunks(values, size):
                 for r in _run_chunk(study, names, chunk):
                     records[r.index] = r
                 if bar is not None:
                     bar.update(len(chunk))
         else:
             workers = _workers(executor)
-            size = chunk_size if chunk_size is not None else max(1, min(64, n // (4 * workers)))
             limit = max_in_flight if max_in_flight is not None else 2 * workers
-            chunks = _chunks(values, max(1, size))
+            chunks = _chunks(values, size)
             pending: dict[cf.Future, list[tuple[int, tuple[float, ...]]]] = {}
 
             def submit_next() -> bool:

@@ -265,7 +265,14 @@ RobustnessResult<Scalar> robustness(const BasicChain<Scalar>& closed_loop, std::
   out.targets = targets;
   verdict.tolerance = spec.target_tolerance;
   out.verdict_options = verdict;
-  const auto check = [&](const BasicChain<Scalar>& c) { return check_closed_loop(c, targets, verdict, search); };
+  // each point's search starts from a neighbour's roots (the previous grid point, or the
+  // bracket's end a bisection step moves from): certified all the same, in fewer evaluations
+  const auto check = [&](const BasicChain<Scalar>& c, const RootSet<Scalar>* neighbour = nullptr) {
+    RootSearchOptions<Scalar> seeded = search;
+    if (neighbour)
+      for (const auto& r : neighbour->roots) seeded.seeds.push_back(r.value);
+    return check_closed_loop(c, targets, verdict, seeded);
+  };
   out.nominal = check(closed_loop);
   out.all_met = out.nominal.verdict.specification_met;
   out.worst_damping_ratio = out.nominal.worst_damping_ratio;
@@ -285,7 +292,7 @@ RobustnessResult<Scalar> robustness(const BasicChain<Scalar>& closed_loop, std::
       RobustnessPoint<Scalar> point;
       point.u = i + 1 == s.points ? Scalar(1) : Scalar(i) / Scalar(s.points - 1);
       point.values = values_at(point.u);
-      point.check = check(scan_chain(closed_loop, s, point.u));
+      point.check = check(scan_chain(closed_loop, s, point.u), scan.points.empty() ? nullptr : &scan.points.back().check.roots);
       scan.all_met = scan.all_met && point.check.verdict.specification_met;
       const auto index = static_cast<int>(scan.points.size());
       using std::isnan;
@@ -314,7 +321,7 @@ RobustnessResult<Scalar> robustness(const BasicChain<Scalar>& closed_loop, std::
       for (int h = 0; h < spec.bisections; ++h) {
         const Scalar mid = (met + not_met) / 2;
         if (mid == met || mid == not_met) break;  // the bracket cannot shrink further
-        auto c = check(scan_chain(closed_loop, s, mid));
+        auto c = check(scan_chain(closed_loop, s, mid), &scan.points[i].check.roots);
         if (c.verdict.specification_met) {
           met = mid;
         } else {

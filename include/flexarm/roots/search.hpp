@@ -58,6 +58,12 @@ struct RootSearchOptions {
   /// A root whose imaginary part is below this times |s| is taken as real (the characteristic
   /// function of a real chain is real on the real axis, so such a root is real to rounding).
   Scalar real_tolerance = Scalar(1e-10);
+  /// Roots of a neighbouring chain (the previous point of a scan or sweep): a Muller run starts
+  /// from each (upper members; zeros skipped) before any other seed, and when these runs give
+  /// the first `count` roots the argument principle certifies them at once, as it certifies any
+  /// other list, and the axes are never swept. When they do not, the search goes on as without
+  /// seeds. Seeds change how many evaluations the roots cost, never whether they are certified.
+  std::vector<Complex<Scalar>> seeds;
 };
 
 namespace detail {
@@ -157,6 +163,7 @@ class EigenvalueSearch {
   /// densifies them once (a polar grid) and then widens.
   RootSet<Scalar> run() {
     deflate_origin();
+    if (seed_from_neighbours()) return std::move(out_);
     for (int round = 0; round < options_.max_rounds; ++round) {
       if (!seed_round()) break;
       const std::vector<Root<Scalar>> all = with_conjugates(found_, zero_multiplicity_);
@@ -245,6 +252,28 @@ class EigenvalueSearch {
     const auto v0 = f(root), vp = f(root + probe), vm = f(root - probe);
     auto rel = [&](const ScaledComplex<Scalar>& v) { return abs(v.mantissa) * exp(v.log_scale - vp.log_scale); };
     return rel(v0) <= Tol::root_contrast() * std::max(rel(vp), rel(vm));
+  }
+
+  /// Seeds from a neighbouring chain's roots (RootSearchOptions::seeds), then one attempt to
+  /// certify the first `count`: between the count-th root and the next when a run found more,
+  /// else on a circle 1/8 beyond the count-th root (a root missed inside that ring makes the
+  /// count disagree, and the regular search takes over).
+  bool seed_from_neighbours() {
+    using std::abs;
+    if (options_.seeds.empty()) return false;
+    for (const C& seed : options_.seeds) {
+      if (seed.imag() < Scalar(0) || seed == C(0)) continue;  // the conjugate's run finds it; zeros are deflated
+      const Scalar size = std::max(abs(seed), omega1_ * Tol::origin_scale());
+      // a neighbour's root moves a small fraction of its size: start close, reach a quarter
+      run_from(seed, seed.imag() > Scalar(0) ? C(0, 1) : C(1, 0), size * Scalar(1e-3), size / Scalar(4));
+    }
+    const std::vector<Root<Scalar>> all = with_conjugates(found_, zero_multiplicity_);
+    if (static_cast<int>(all.size()) < options_.count) return false;
+    const std::size_t n = first_n_with_pairs(all);
+    if (n == 0 || n > all.size()) return false;
+    const Scalar radius = n < all.size() ? (abs(all[n - 1].value) + abs(all[n].value)) / 2
+                                         : abs(all[n - 1].value) * Scalar(1.125);
+    return certify_first(all, n, radius);
   }
 
   /// One round of seeds up to mode count phi_max_: near the origin (first round only), along
@@ -347,8 +376,12 @@ class EigenvalueSearch {
   /// whose radius lies halfway between the n-th root's magnitude and the next.
   bool certify_first(const std::vector<Root<Scalar>>& all, std::size_t n) {
     using std::abs;
+    return certify_first(all, n, (abs(all[n - 1].value) + abs(all[n].value)) / 2);
+  }
+
+  /// The first n roots certified by a count in |s| < radius.
+  bool certify_first(const std::vector<Root<Scalar>>& all, std::size_t n, Scalar radius) {
     using std::sqrt;
-    const Scalar radius = (abs(all[n - 1].value) + abs(all[n].value)) / 2;
     RootCountOptions<Scalar> count_options;
     // the phase winds once per root inside and about once per pi of beta_total along the arc
     // the arc term is capped before the cast: a radius set by a huge non-beam root (a stiff spring
