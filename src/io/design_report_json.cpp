@@ -66,12 +66,7 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (const auto& m : result.higher_modes) {
     nlohmann::ordered_json e;
-    eigenvalue_to_json(e, m.eigenvalue, 0.0);
-    e.erase("residual");
-    e["placed"] = m.placed;
-    e["unstable"] = m.unstable;
-    e["dominates_targets"] = m.dominates_targets;
-    e["lightly_damped"] = m.lightly_damped;
+    mode_check_to_json(e, m);
     modes.push_back(e);
   }
   j["higher_modes"] = modes;
@@ -89,6 +84,15 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
     j["exact"] = x;
   }
   j["warnings"] = result.warnings;
+}
+
+void mode_check_to_json(nlohmann::ordered_json& j, const ModeCheck<double>& mode) {
+  eigenvalue_to_json(j, mode.eigenvalue, 0.0);
+  j.erase("residual");
+  j["placed"] = mode.placed;
+  j["unstable"] = mode.unstable;
+  j["dominates_targets"] = mode.dominates_targets;
+  j["lightly_damped"] = mode.lightly_damped;
 }
 
 }  // namespace flexarm

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flexarm/io/design_report.hpp"
 #include "flexarm/io/report.hpp"
 #include "json_reader.hpp"
 #include "json_values.hpp"
@@ -161,12 +162,7 @@ J check_json(const ClosedLoopCheck<double>& c) {
   J poles = J::array();
   for (const auto& m : v.modes) {
     J e;
-    eigenvalue_to_json(e, m.eigenvalue, 0.0);
-    e.erase("residual");
-    e["placed"] = m.placed;
-    e["unstable"] = m.unstable;
-    e["dominates_targets"] = m.dominates_targets;
-    e["lightly_damped"] = m.lightly_damped;
+    mode_check_to_json(e, m);
     poles.push_back(e);
   }
   j["poles"] = poles;

@@ -24,4 +24,9 @@ struct DesignRun {
 /// envelope. Include <nlohmann/json.hpp> to use it.
 void to_json(nlohmann::ordered_json& j, const DesignRun& run);
 
+/// One classified closed-loop root (design/verdict.hpp) as the eigenvalue's fields (no
+/// residual) and its `placed`, `unstable`, `dominates_targets`, `lightly_damped` flags: the
+/// entries of a design report's `higher_modes` and of a robustness check's `poles`.
+void mode_check_to_json(nlohmann::ordered_json& j, const ModeCheck<double>& mode);
+
 }  // namespace flexarm
