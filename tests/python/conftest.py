@@ -5,6 +5,9 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+import threading
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -59,6 +62,35 @@ def cli() -> Path:
     if done.stdout.split() != ["flexarm_design", fa.__version__]:
         pytest.skip(f"{binary} --version printed {done.stdout.strip()!r}, not 'flexarm_design {fa.__version__}'")
     return binary
+
+
+def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
+    """How often a second Python thread runs while `call` runs in this one, and how long the
+    call takes. The counter yields the GIL on every tick (time.sleep(0)), so it runs freely
+    (thousands of ticks in 10 ms) when `call` releases the GIL and not at all when it holds it:
+    a function that holds the GIL blocks every other thread until it returns."""
+    ticks = 0
+    running = True
+
+    def count() -> None:
+        nonlocal ticks
+        while running:
+            ticks += 1
+            time.sleep(0)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        time.sleep(0.01)
+        before = ticks
+        start = time.perf_counter()
+        call()
+        elapsed = time.perf_counter() - start
+        during = ticks - before
+    finally:
+        running = False
+        t.join()
+    return during, elapsed
 
 
 _designs: dict[str, fa.DesignResult] = {}

@@ -4,14 +4,12 @@ shapes as numpy arrays, the modal model and its real form, python-control intero
 from __future__ import annotations
 
 import json
-import threading
-import time
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import spec_path
+from conftest import spec_path, ticks_during
 
 import pyflexarm as fa
 
@@ -165,8 +163,32 @@ def test_statespace_via_python_control() -> None:
     sys = model.to_statespace()
     assert isinstance(sys, control.StateSpace)
     w = np.array([0.01, 1.0, 30.0])
-    response = sys(1j * w)  # (p, m, len(w))
-    np.testing.assert_allclose(np.moveaxis(response, -1, 0), model.transfer_function(1j * w), rtol=1e-9)
+    response = np.moveaxis(sys(1j * w), -1, 0)  # (len(w), p, m)
+    ours = model.transfer_function(1j * w)
+    # python-control evaluates the real form C (sI - A)^-1 B, which keeps only the conjugate-
+    # symmetric part of the complex model: to_real_form takes .real of T^-1 B and C T, dropping
+    # the parts dB_j = (B_j - conj B_j')/2, dC_j = (C_j - conj C_j')/2 (j' the conjugate mode)
+    # that the fit leaves in at rounding level (measured |dB|/|B| = 6e-12 for the 9.87 rad/s pair:
+    # the least-squares solve's cond(X) eps). So |G_real - G| <= sum_j (|C_j| |dB_j| + |dC_j| |B_j|)
+    # / |s - lambda_j| (the asymmetric part), plus the rounding of the modal sum, bounded by
+    # 8 n eps sum_j |C_j B_j| / |s - lambda_j| (n = 4 terms, a few roundings each, and those of dB,
+    # dC themselves). Measured: the difference is 1.6e-11 relative at most (at 30j, where the
+    # modal terms are 850 |G| and cancel), within 0.03 % of the asymmetric part at 1j; the former
+    # rtol=1e-9 was never run with python-control installed. The bound is elementwise, 2e-11 |G| at most (measured error /
+    # bound up to 0.998 at 1j: the difference is the dropped asymmetric part itself).
+    lam, b, c = model.eigenvalues, model.B, model.C
+    partner = [int(np.argmin(np.abs(lam - np.conj(lj)))) for lj in lam]
+    db = (b - np.conj(b[partner, :])) / 2
+    dc = (c - np.conj(c[:, partner])) / 2
+    eps = np.finfo(float).eps
+    for k, sk in enumerate(1j * w):
+        d = 1 / np.abs(sk - lam)
+        asymmetric = np.abs(c) @ np.diag(d) @ np.abs(db) + np.abs(dc) @ np.diag(d) @ np.abs(b)
+        rounding = 8 * len(lam) * eps * (np.abs(c) @ np.diag(d) @ np.abs(b))
+        error = np.abs(response[k] - ours[k])
+        assert np.all(error <= asymmetric + rounding), (sk, error, asymmetric, rounding)
+    # the former rtol (never weaker than before)
+    np.testing.assert_allclose(response, ours, rtol=1e-9)
 
 
 def test_gil_free_functions_give_identical_results_in_threads() -> None:
@@ -180,35 +202,6 @@ def test_gil_free_functions_give_identical_results_in_threads() -> None:
         results = list(pool.map(lambda f: f(), runs))
     assert results[0].position_gain == results[1].position_gain
     assert results[0].velocity_gain == results[1].velocity_gain
-
-
-def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
-    """How often a second Python thread runs while `call` runs in this one, and how long the
-    call takes. The counter yields the GIL on every tick (time.sleep(0)), so it runs freely
-    (thousands of ticks in 10 ms) when `call` releases the GIL and not at all when it holds it:
-    a function that holds the GIL blocks every other thread until it returns."""
-    ticks = 0
-    running = True
-
-    def count() -> None:
-        nonlocal ticks
-        while running:
-            ticks += 1
-            time.sleep(0)
-
-    t = threading.Thread(target=count)
-    t.start()
-    try:
-        time.sleep(0.01)
-        before = ticks
-        start = time.perf_counter()
-        call()
-        elapsed = time.perf_counter() - start
-        during = ticks - before
-    finally:
-        running = False
-        t.join()
-    return during, elapsed
 
 
 def gil_calls() -> dict[str, Callable[[], object]]:

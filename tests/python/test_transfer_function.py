@@ -3,11 +3,9 @@ vectorised evaluation (shapes, agreement with scalar calls, the GIL released).""
 
 from __future__ import annotations
 
-import threading
-import time
-
 import numpy as np
 import pytest
+from conftest import ticks_during
 
 import pyflexarm as fa
 
@@ -166,27 +164,7 @@ def test_bad_ports_raise_value_error_naming_the_field() -> None:
 def test_vectorised_call_releases_the_gil() -> None:
     chain, sensors, actuators = exact_model()
     s = 1j * np.linspace(0.1, 50.0, 4000)
-    ticks = 0
-    running = True
-
-    def count() -> None:
-        nonlocal ticks
-        while running:
-            ticks += 1
-            time.sleep(0)
-
-    t = threading.Thread(target=count)
-    t.start()
-    try:
-        time.sleep(0.01)
-        before = ticks
-        start = time.perf_counter()
-        fa.transfer_function(chain, sensors, actuators, s)
-        elapsed = time.perf_counter() - start
-        during = ticks - before
-    finally:
-        running = False
-        t.join()
+    during, elapsed = ticks_during(lambda: fa.transfer_function(chain, sensors, actuators, s))
     # with the GIL held the counting thread could not run at all during the call; released,
     # it runs freely (thousands of ticks); a handful leaves room for scheduling at the edges
     assert elapsed > 0.005
