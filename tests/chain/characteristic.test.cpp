@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -72,8 +73,9 @@ std::vector<complex> sample_s(double magnitude) {
   return out;
 }
 
-RootSet<double> roots_of(const Chain& chain, int count) {
-  RootSearchOptions<double> options;
+template <class Scalar>
+RootSet<Scalar> roots_of(const BasicChain<Scalar>& chain, int count) {
+  RootSearchOptions<Scalar> options;
   options.count = count;
   return find_eigenvalues(chain, options);
 }
@@ -294,43 +296,49 @@ TEST_CASE("trap 2: the k = 1e-6 soft joint of Fig. 4-1", "[chain][characteristic
   CHECK(plain_worst > 1e-6);
 }
 
-TEST_CASE("splitting a beam into 2..16 pieces does not move its first 20 eigenvalues", "[chain][characteristic]") {
-  const double L = 1.4, EI = 2.2, mu = 0.7;
-  const auto whole = roots_of(Chain({Beam{L, EI, mu}}, Boundary::clamped, Boundary::free), 20);
+TEMPLATE_TEST_CASE("splitting a beam into 2..16 pieces does not move its first 20 eigenvalues", "[chain][characteristic]",
+                   double, long double) {
+  using S = TestType;
+  // the issue's bound, 1e-12 in double = 4500 eps: each piece adds a few roundings to D (~n eps
+  // for n pieces, n <= 16) and the split lengths carry one rounding each, which move a simple
+  // root by ~eps of the scalar (closed_forms.test.cpp): the bound scales with the scalar's eps
+  // (4.9e-16 in long double), Muller's superlinear stop leaving no error of its own above it
+  const double bound = 4500 * static_cast<double>(std::numeric_limits<S>::epsilon());
+  const S L = S(1.4), EI = S(2.2), mu = S(0.7);
+  const auto whole = roots_of(BasicChain<S>({BasicBeam<S>{L, EI, mu}}, Boundary::clamped, Boundary::free), 20);
   REQUIRE(whole.certified);
   std::mt19937 rng(20240517);  // fixed seed: the unequal splits are reproducible
   std::uniform_real_distribution<double> piece(0.2, 1.0);
   double worst = 0;
   for (int n = 2; n <= 16; ++n) {
     for (bool equal : {true, false}) {
-      std::vector<double> w(static_cast<std::size_t>(n), 1.0);
+      std::vector<S> w(static_cast<std::size_t>(n), S(1));
       if (!equal)
-        for (double& x : w) x = piece(rng);
-      double total = 0;
-      for (double x : w) total += x;
-      std::vector<Chain::element_type> parts;
-      double used = 0;
+        for (S& x : w) x = S(piece(rng));
+      S total = 0;
+      for (S x : w) total += x;
+      std::vector<typename BasicChain<S>::element_type> parts;
+      S used = 0;
       for (int i = 0; i < n; ++i) {
         // the last piece takes the remainder, so the lengths sum to L up to one rounding
-        const double len = i + 1 < n ? L * w[static_cast<std::size_t>(i)] / total : L - used;
+        const S len = i + 1 < n ? L * w[static_cast<std::size_t>(i)] / total : L - used;
         used += len;
-        parts.push_back(Beam{len, EI, mu});
+        parts.push_back(BasicBeam<S>{len, EI, mu});
       }
-      const auto split = roots_of(Chain(parts, Boundary::clamped, Boundary::free), 20);
+      const auto split = roots_of(BasicChain<S>(parts, Boundary::clamped, Boundary::free), 20);
       INFO(n << (equal ? " equal" : " unequal") << " pieces: " << split.message);
       REQUIRE(split.certified);
       REQUIRE(split.roots.size() == whole.roots.size());
       for (std::size_t k = 0; k < whole.roots.size(); ++k) {
-        const double err = std::abs(split.roots[k].value - whole.roots[k].value) / std::abs(whole.roots[k].value);
-        INFO("root " << k << ": " << split.roots[k].value << " vs " << whole.roots[k].value);
-        // the issue's bound; each piece adds a few roundings to D, so ~n eps
-        CHECK(err <= 1e-12);
+        const double err = static_cast<double>(std::abs(split.roots[k].value - whole.roots[k].value) / std::abs(whole.roots[k].value));
+        INFO("root " << k << ": relative change " << err);
+        CHECK(err <= bound);
         worst = std::max(worst, err);
       }
     }
   }
-  INFO("worst relative change " << worst);
-  CHECK(worst <= 1e-12);
+  INFO("worst relative change " << worst << ", bound " << bound);
+  CHECK(worst <= bound);
 }
 
 TEST_CASE("roots of real chains come in conjugate pairs, and a full-circle count confirms them", "[chain][characteristic]") {
@@ -381,59 +389,64 @@ namespace {
 // m, of a time by t. Each parameter scales by its dimension (EI: m a^3 / t^2, mu: m / a,
 // torsional stiffness and gains: m a^2 / t^2, their damping: m a^2 / t, ground spring: m / t^2,
 // its damper: m / t, rotary inertia: m a^2), and every eigenvalue s by 1 / t.
-Chain in_units(const Chain& chain, double a, double m, double t) {
-  std::vector<Chain::element_type> out;
+template <class S>
+BasicChain<S> in_units(const BasicChain<S>& chain, S a, S m, S t) {
+  std::vector<typename BasicChain<S>::element_type> out;
   for (const auto& e : chain.elements()) {
-    if (const auto* b = std::get_if<Beam>(&e))
-      out.push_back(Beam{b->length * a, b->EI * m * a * a * a / (t * t), b->mu * m / a});
-    else if (const auto* j = std::get_if<RotaryJoint>(&e))
-      out.push_back(RotaryJoint{j->stiffness * m * a * a / (t * t), j->damping * m * a * a / t,
-                                j->position_gain * m * a * a / (t * t), j->velocity_gain * m * a * a / t, j->actuated});
-    else if (const auto* p = std::get_if<PointMass>(&e))
-      out.push_back(PointMass{p->mass * m, p->inertia * m * a * a});
-    else if (const auto* g = std::get_if<TranslationalSpring>(&e))
-      out.push_back(TranslationalSpring{g->stiffness * m / (t * t), g->damping * m / t});
-    else if (const auto* l = std::get_if<RigidLink>(&e))
-      out.push_back(RigidLink{l->length * a});
-    else if (const auto* r = std::get_if<RigidBody>(&e))
-      out.push_back(RigidBody{r->mass * m, r->inertia * m * a * a, r->length * a, r->center_offset * a});
+    if (const auto* b = std::get_if<BasicBeam<S>>(&e))
+      out.push_back(BasicBeam<S>{b->length * a, b->EI * m * a * a * a / (t * t), b->mu * m / a});
+    else if (const auto* j = std::get_if<BasicRotaryJoint<S>>(&e))
+      out.push_back(BasicRotaryJoint<S>{j->stiffness * m * a * a / (t * t), j->damping * m * a * a / t,
+                                        j->position_gain * m * a * a / (t * t), j->velocity_gain * m * a * a / t, j->actuated});
+    else if (const auto* p = std::get_if<BasicPointMass<S>>(&e))
+      out.push_back(BasicPointMass<S>{p->mass * m, p->inertia * m * a * a});
+    else if (const auto* g = std::get_if<BasicTranslationalSpring<S>>(&e))
+      out.push_back(BasicTranslationalSpring<S>{g->stiffness * m / (t * t), g->damping * m / t});
+    else if (const auto* l = std::get_if<BasicRigidLink<S>>(&e))
+      out.push_back(BasicRigidLink<S>{l->length * a});
+    else if (const auto* r = std::get_if<BasicRigidBody<S>>(&e))
+      out.push_back(BasicRigidBody<S>{r->mass * m, r->inertia * m * a * a, r->length * a, r->center_offset * a});
     else
       throw std::logic_error("in_units: an element type this test does not know");
   }
-  return Chain(out, chain.left(), chain.right());
+  return BasicChain<S>(out, chain.left(), chain.right());
 }
 
 }  // namespace
 
-TEST_CASE("units: the same chain in other units has the same eigenvalues, scaled by 1 / time", "[chain][characteristic]") {
+TEMPLATE_TEST_CASE("units: the same chain in other units has the same eigenvalues, scaled by 1 / time", "[chain][characteristic]",
+                   double, long double) {
+  using S = TestType;
+  // both lists are accurate to a few eps of the scalar (the closed-form tests); the scaled
+  // parameters carry one or two roundings each, which move a simple root by ~eps: 450 eps
+  // (1e-13 in double, 4.9e-17 in long double) is a margin of ~100 over the measured worst
+  const double bound = 450 * static_cast<double>(std::numeric_limits<S>::epsilon());
   // A change of units changes no physics: with lengths in mm (a = 1e3), masses in g, time in ms
   // or odd factors, the roots are those of the original divided by t. For beams alone this is
   // omega ~ sqrt(EI / mu) / L^2 (EI x m a^3 / t^2, mu x m / a, L x a: sqrt(a^4 / t^2) / a^2 = 1 / t);
   // the mixed chain checks that every lumped element scales with its dimension as well.
   double worst = 0;
   for (Boundary right : {Boundary::free, Boundary::pinned}) {
-    const auto chain = mixed_chain<double>(Boundary::clamped, right);
+    const auto chain = mixed_chain<S>(Boundary::clamped, right);
     const auto reference = roots_of(chain, 12);
     REQUIRE(reference.certified);
-    for (const auto& [a, m, t] : {std::tuple{1e3, 1.0, 1.0}, std::tuple{1.0, 1e3, 1.0}, std::tuple{1.0, 1.0, 1e-3},
-                                  std::tuple{1e-3, 1e4, 1e2}, std::tuple{0.0254, 0.4536, 7.3}}) {
-      const Chain scaled = in_units(chain, a, m, t);
+    for (const auto& [ad, md, td] : {std::tuple{1e3, 1.0, 1.0}, std::tuple{1.0, 1e3, 1.0}, std::tuple{1.0, 1.0, 1e-3},
+                                     std::tuple{1e-3, 1e4, 1e2}, std::tuple{0.0254, 0.4536, 7.3}}) {
+      const S a = S(ad), m = S(md), t = S(td);
+      const BasicChain<S> scaled = in_units(chain, a, m, t);
       const auto found = roots_of(scaled, 12);
       INFO("units a = " << a << ", m = " << m << ", t = " << t << ": " << found.message);
       REQUIRE(found.certified);
       REQUIRE(found.roots.size() == reference.roots.size());
       for (std::size_t k = 0; k < found.roots.size(); ++k) {
-        const complex expected = reference.roots[k].value / t;
-        const double err = std::abs(found.roots[k].value - expected) / std::abs(expected);
-        INFO("root " << k << ": " << found.roots[k].value << " vs " << expected);
-        // both lists are accurate to a few eps (the closed-form tests); the scaled parameters
-        // carry one or two roundings each, which move a simple root by ~eps: 1e-13 is a margin
-        // of ~100 over the measured worst (reported below)
-        CHECK(err <= 1e-13);
+        const Complex<S> expected = reference.roots[k].value / t;
+        const double err = static_cast<double>(std::abs(found.roots[k].value - expected) / std::abs(expected));
+        INFO("root " << k << ": relative difference " << err);
+        CHECK(err <= bound);
         worst = std::max(worst, err);
       }
     }
   }
-  INFO("worst relative difference over all unit systems " << worst);
-  CHECK(worst <= 1e-13);
+  INFO("worst relative difference over all unit systems " << worst << ", bound " << bound);
+  CHECK(worst <= bound);
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -29,27 +30,37 @@ namespace {
 // is below 1e-13 |s| and, superlinear, leaves an error far below it. 1e-13 = 450 eps: a margin
 // of ~100 over what is reached, and a loss of three digits fails (the former 1e-10 let five
 // go). The long-double references are exact to ~1e-18.
-constexpr double kClosedFormTolerance = 1e-13;
+//
+// The same derivation holds in any scalar: the root's error is a few eps of the scalar the
+// chain is computed in, and Muller's 1e-13 stopping step leaves, by its superlinear
+// convergence (order 1.84), an error ~(1e-13)^1.84 below long-double rounding as well. So the
+// bound is 450 eps of the scalar: 1e-13 in double, 4.9e-17 in long double (the references,
+// bracketed Newton in long double to 4 eps, are ~4e-19: inside it).
+template <class Scalar>
+double closed_form_tolerance() {
+  return 450 * static_cast<double>(std::numeric_limits<Scalar>::epsilon());
+}
 
 // Compares roots with the reference list; rigid-body modes (expected exactly 0) must come out
 // as exact zeros (the search divides them out and reports s = 0 itself) or within 1e-12 of
 // the first nonzero root's magnitude. Returns the worst relative error of the nonzero roots.
-double worst_relative_error(const RootSet<double>& found, const std::vector<ComplexL>& expected) {
+template <class Scalar>
+double worst_relative_error(const RootSet<Scalar>& found, const std::vector<ComplexL>& expected) {
   REQUIRE(found.roots.size() == expected.size());
   double scale = 0;
   for (const auto& e : expected) scale = std::max(scale, static_cast<double>(std::abs(e)));
   double worst = 0;
   for (std::size_t k = 0; k < expected.size(); ++k) {
-    const complex r = found.roots[k].value;
+    const ComplexL r(found.roots[k].value.real(), found.roots[k].value.imag());
     const auto e = expected[k];
-    INFO("root " << k << ": found " << r << ", expected (" << static_cast<double>(e.real()) << ","
-                 << static_cast<double>(e.imag()) << ")");
+    INFO("root " << k << ": found (" << static_cast<double>(r.real()) << "," << static_cast<double>(r.imag())
+                 << "), expected (" << static_cast<double>(e.real()) << "," << static_cast<double>(e.imag()) << ")");
     if (std::abs(e) == 0) {
-      CHECK(std::abs(r) <= 1e-12 * scale);
+      CHECK(static_cast<double>(std::abs(r)) <= 1e-12 * scale);
       continue;
     }
-    const double err = static_cast<double>(std::abs(ComplexL(r.real(), r.imag()) - e) / std::abs(e));
-    CHECK(err <= kClosedFormTolerance);
+    const double err = static_cast<double>(std::abs(r - e) / std::abs(e));
+    CHECK(err <= closed_form_tolerance<Scalar>());
     worst = std::max(worst, err);
   }
   return worst;
@@ -96,7 +107,9 @@ TEST_CASE("reference: the long-double frequency equations reproduce the textbook
   for (Real b : cf) CHECK(std::abs(static_cast<double>(fe::clamped_free(b))) < 1e-17);
 }
 
-TEST_CASE("first 10 roots of a uniform beam for every pair of boundary conditions", "[chain][closed_forms]") {
+TEMPLATE_TEST_CASE("first 10 roots of a uniform beam for every pair of boundary conditions", "[chain][closed_forms]", double,
+                   long double) {
+  using S = TestType;
   const std::vector<BoundaryCase> cases{
       {"clamped-free", Boundary::clamped, Boundary::free, 0, roots_of(fe::clamped_free)},
       {"free-clamped", Boundary::free, Boundary::clamped, 0, roots_of(fe::clamped_free)},
@@ -121,8 +134,8 @@ TEST_CASE("first 10 roots of a uniform beam for every pair of boundary condition
   for (const auto& c : cases) {
     SECTION(c.name) {
       // L = 1, EI = mu = 1: omega = b^2
-      const Chain beam({Beam{1.0, 1.0, 1.0}}, c.left, c.right);
-      RootSearchOptions<double> options;
+      const BasicChain<S> beam({BasicBeam<S>{S(1), S(1), S(1)}}, c.left, c.right);
+      RootSearchOptions<S> options;
       options.count = count;
       const auto found = find_eigenvalues(beam, options);
       INFO(c.name << ": " << found.message);
@@ -130,12 +143,13 @@ TEST_CASE("first 10 roots of a uniform beam for every pair of boundary condition
       const auto expected = flexarm_test::beam_spectrum(c.zeros, c.betas(count), 1, 1, 1, count);
       const double worst = worst_relative_error(found, expected);
       INFO("worst relative error " << worst);
-      CHECK(worst <= kClosedFormTolerance);
+      CHECK(worst <= closed_form_tolerance<S>());
     }
   }
 }
 
-TEST_CASE("beam roots scale as omega = b^2 sqrt(EI/mu) / L^2", "[chain][closed_forms]") {
+TEMPLATE_TEST_CASE("beam roots scale as omega = b^2 sqrt(EI/mu) / L^2", "[chain][closed_forms]", double, long double) {
+  using S = TestType;
   // Non-unit parameters check the beta of sec. 3.2 (beta^4 = -s^2 L^4 mu / EI) and the scaling
   // of every entry of T by L, EI and a = L^2/EI.
   const Real L = 2.5L, EI = 3.0L, mu = 0.4L;
@@ -144,18 +158,21 @@ TEST_CASE("beam roots scale as omega = b^2 sqrt(EI/mu) / L^2", "[chain][closed_f
        {std::tuple{Boundary::clamped, Boundary::free, &fe::clamped_free, 0},
         std::tuple{Boundary::free, Boundary::free, &fe::free_free, 4},
         std::tuple{Boundary::pinned, Boundary::free, &fe::pinned_free, 2}}) {
-    const Chain beam({Beam{static_cast<double>(L), static_cast<double>(EI), static_cast<double>(mu)}}, left, right);
-    RootSearchOptions<double> options;
+    // L, EI, mu are rounded to S: the reference uses the same rounded values
+    const BasicChain<S> beam({BasicBeam<S>{S(L), S(EI), S(mu)}}, left, right);
+    RootSearchOptions<S> options;
     options.count = count;
     const auto found = find_eigenvalues(beam, options);
     INFO(to_string(left) << "-" << to_string(right) << ": " << found.message);
     REQUIRE(found.certified);
-    const auto expected = flexarm_test::beam_spectrum(zeros, flexarm_test::positive_roots(f, count), L, EI, mu, count);
-    CHECK(worst_relative_error(found, expected) <= kClosedFormTolerance);
+    const auto expected =
+        flexarm_test::beam_spectrum(zeros, flexarm_test::positive_roots(f, count), Real(S(L)), Real(S(EI)), Real(S(mu)), count);
+    CHECK(worst_relative_error(found, expected) <= closed_form_tolerance<S>());
   }
 }
 
-TEST_CASE("cantilever with a tip mass, m / (mu L) = 1", "[chain][closed_forms]") {
+TEMPLATE_TEST_CASE("cantilever with a tip mass, m / (mu L) = 1", "[chain][closed_forms]", double, long double) {
+  using S = TestType;
   // Frequency equation (derived in reference_roots.hpp, cantilever_tip_body with gamma = 0):
   //   1 + cos b cosh b + b (m / (mu L)) (cos b sinh b - sin b cosh b) = 0.
   auto f = [](Real b) { return fe::cantilever_tip_body(b, 1, 0); };
@@ -165,39 +182,45 @@ TEST_CASE("cantilever with a tip mass, m / (mu L) = 1", "[chain][closed_forms]")
   CHECK(std::abs(static_cast<double>(betas[1]) - 4.03113944) < 1e-8);
 
   // Non-unit parameters so that the mass ratio, not the mass, is what is held at 1.
-  const double L = 1.5, EI = 4.0, mu = 2.0, m = mu * L;
-  const Chain arm({Beam{L, EI, mu}, PointMass{m, 0.0}}, Boundary::clamped, Boundary::free);
-  RootSearchOptions<double> options;
+  // (L, EI, mu, m exact in binary: m / (mu L) is exactly 1 in both scalars)
+  const S L = S(1.5), EI = S(4), mu = S(2), m = mu * L;
+  const BasicChain<S> arm({BasicBeam<S>{L, EI, mu}, BasicPointMass<S>{m, S(0)}}, Boundary::clamped, Boundary::free);
+  RootSearchOptions<S> options;
   options.count = 20;
   const auto found = find_eigenvalues(arm, options);
   REQUIRE(found.certified);
-  const auto expected = flexarm_test::beam_spectrum(0, betas, L, EI, mu, 20);
+  const auto expected = flexarm_test::beam_spectrum(0, betas, Real(L), Real(EI), Real(mu), 20);
   const double worst = worst_relative_error(found, expected);
   INFO("worst relative error " << worst);
-  CHECK(worst <= kClosedFormTolerance);
+  CHECK(worst <= closed_form_tolerance<S>());
 }
 
-TEST_CASE("cantilever with a tip rotary inertia, with and without a tip mass", "[chain][closed_forms]") {
+TEMPLATE_TEST_CASE("cantilever with a tip rotary inertia, with and without a tip mass", "[chain][closed_forms]", double,
+                   long double) {
+  using S = TestType;
   // Frequency equation, alpha = m / (mu L), gamma = J / (mu L^3) (derivation in
   // reference_roots.hpp, cantilever_tip_body):
   //   1 + cos b cosh b + alpha b (cos b sinh b - sin b cosh b)
   //     - gamma b^3 (cos b sinh b + sin b cosh b) + alpha gamma b^4 (1 - cos b cosh b) = 0.
   // A wrong sign of the rotary-inertia entry of the point mass's T (M jumps by J s^2 psi)
   // would flip the sign of gamma and move every root.
-  const double L = 0.8, EI = 2.0, mu = 1.25;
-  for (const auto& [alpha, gamma] : {std::pair{0.0L, 0.5L}, std::pair{1.0L, 0.1L}, std::pair{0.3L, 0.02L}}) {
-    const double m = static_cast<double>(alpha) * mu * L;
-    const double J = static_cast<double>(gamma) * mu * L * L * L;
-    const Chain arm({Beam{L, EI, mu}, PointMass{m, J}}, Boundary::clamped, Boundary::free);
-    RootSearchOptions<double> options;
+  const S L = S(0.8), EI = S(2), mu = S(1.25);
+  for (const auto& [alpha_exact, gamma_exact] : {std::pair{0.0L, 0.5L}, std::pair{1.0L, 0.1L}, std::pair{0.3L, 0.02L}}) {
+    const S m = static_cast<S>(alpha_exact) * mu * L;
+    const S J = static_cast<S>(gamma_exact) * mu * L * L * L;
+    // the ratios the chain actually has (m and J carry a rounding or two of S; the reference
+    // is solved for these, so that it tests the roots and not the rounding of the parameters)
+    const Real alpha = Real(m) / (Real(mu) * Real(L)), gamma = Real(J) / (Real(mu) * Real(L) * Real(L) * Real(L));
+    const BasicChain<S> arm({BasicBeam<S>{L, EI, mu}, BasicPointMass<S>{m, J}}, Boundary::clamped, Boundary::free);
+    RootSearchOptions<S> options;
     options.count = 20;
     const auto found = find_eigenvalues(arm, options);
     INFO("alpha " << static_cast<double>(alpha) << " gamma " << static_cast<double>(gamma) << ": " << found.message);
     REQUIRE(found.certified);
     auto f = [a = alpha, g = gamma](Real b) { return fe::cantilever_tip_body(b, a, g); };
-    const auto expected = flexarm_test::beam_spectrum(0, flexarm_test::positive_roots(f, 10), L, EI, mu, 20);
+    const auto expected = flexarm_test::beam_spectrum(0, flexarm_test::positive_roots(f, 10), Real(L), Real(EI), Real(mu), 20);
     const double worst = worst_relative_error(found, expected);
     INFO("worst relative error " << worst);
-    CHECK(worst <= kClosedFormTolerance);
+    CHECK(worst <= closed_form_tolerance<S>());
   }
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <vector>
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -178,55 +179,64 @@ TEST_CASE("beam transfer matrix equals expm(A L) of the paper's state equation",
   CHECK(worst <= 1e-14);
 }
 
-TEST_CASE("beam transfer matrices compose: T(L1 + L2) = T(L2) T(L1)", "[elements][beam]") {
-  const Beam beam{2.0, 1.5, 0.8};
+TEMPLATE_TEST_CASE("beam transfer matrices compose: T(L1 + L2) = T(L2) T(L1)", "[elements][beam]", double, long double) {
+  using S = TestType;
+  const BasicBeam<S> beam{S(2), S(1.5), S(0.8)};
   double worst = 0;
   // piece lengths that put one, both or neither piece on the series branch
-  for (const auto& [l1, l2] : {std::pair{0.3, 1.7}, std::pair{1.0, 1.0}, std::pair{0.05, 0.9}, std::pair{1.9, 0.1}}) {
+  for (const auto& [l1d, l2d] : {std::pair{0.3, 1.7}, std::pair{1.0, 1.0}, std::pair{0.05, 0.9}, std::pair{1.9, 0.1}}) {
+    const S l1 = S(l1d), l2 = S(l2d);
     for (double magnitude : {0.1, 2.0, 6.0, 20.0}) {
-      for (const complex s : sample_s(magnitude)) {
+      for (const complex sd : sample_s(magnitude)) {
+        const Complex<S> s(S(sd.real()), S(sd.imag()));
         const auto whole = beam.piece_transfer_matrix(s, l1 + l2);
         const auto product = (beam.piece_transfer_matrix(s, l2) * beam.piece_transfer_matrix(s, l1)).eval();
         // normalised by the product of the factors' norms: the rounding of a product is
         // bounded by that, not by the norm of the result (entries may cancel)
-        const double err = (whole - product).norm() /
-                           (beam.piece_transfer_matrix(s, l2).norm() * beam.piece_transfer_matrix(s, l1).norm());
+        const double err = static_cast<double>((whole - product).norm() /
+                                               (beam.piece_transfer_matrix(s, l2).norm() * beam.piece_transfer_matrix(s, l1).norm()));
         worst = std::max(worst, err);
       }
     }
   }
-  INFO("worst relative difference " << worst);
-  // The bound; with |beta| up to ~7, each entry carries ~|beta| eps from the rounding
-  // of beta, ~1e-15, so 1e-13 is a wide margin.
-  CHECK(worst <= 1e-13);
+  // The bound 1e-13 in double = 450 eps; with |beta| up to ~7, each entry carries
+  // ~|beta| eps from the rounding of beta (and l1 + l2 one rounding), ~1e-15, so 450 eps of
+  // the scalar is a wide margin in either: nothing here but the scalar's own rounding.
+  const double bound = 450 * static_cast<double>(std::numeric_limits<S>::epsilon());
+  INFO("worst relative difference " << worst << ", bound " << bound);
+  CHECK(worst <= bound);
 }
 
-TEST_CASE("beam transfer matrices are unimodular and symplectic", "[elements][beam]") {
+TEMPLATE_TEST_CASE("beam transfer matrices are unimodular and symplectic", "[elements][beam]", double, long double) {
+  using S = TestType;
   // T^T J T = J, J = antidiag(1, -1, 1, -1): J A is symmetric for the state matrix A of sec. 3.2
   // (the property behind the paper's "symmetry about the cross diagonal"), so exp(A L) preserves
   // J. Its determinant is 1 (trace A = 0).
-  Eigen::Matrix<complex, 4, 4> j = Eigen::Matrix<complex, 4, 4>::Zero();
+  Eigen::Matrix<Complex<S>, 4, 4> j = Eigen::Matrix<Complex<S>, 4, 4>::Zero();
   j(0, 3) = 1;
   j(1, 2) = -1;
   j(2, 1) = 1;
   j(3, 0) = -1;
-  const Beam beam{1.2, 0.9, 1.7};
+  const BasicBeam<S> beam{S(1.2), S(0.9), S(1.7)};
   double worst_det = 0, worst_symplectic = 0;
   for (double magnitude : {0.01, 1.0, 2.0, 5.0, 12.0}) {
-    for (const complex s : sample_s(magnitude)) {
+    for (const complex sd : sample_s(magnitude)) {
+      const Complex<S> s(S(sd.real()), S(sd.imag()));
       const auto t = beam.transfer_matrix(s);
       // Hadamard's bound |det| <= prod of column norms sets the scale of the rounding of det
-      double hadamard = 1;
+      S hadamard = 1;
       for (int c = 0; c < 4; ++c) hadamard *= t.col(c).norm();
-      worst_det = std::max(worst_det, std::abs(t.determinant() - 1.0) / hadamard);
-      worst_symplectic = std::max(worst_symplectic, (t.transpose() * j * t - j).norm() / (t.norm() * t.norm()));
+      worst_det = std::max(worst_det, static_cast<double>(std::abs(t.determinant() - S(1)) / hadamard));
+      worst_symplectic = std::max(worst_symplectic, static_cast<double>((t.transpose() * j * t - j).norm() / (t.norm() * t.norm())));
     }
   }
-  INFO("det: worst |det T - 1| / prod |col| = " << worst_det << "; symplectic: " << worst_symplectic);
   // A 4x4 LU determinant and a 4x4 triple product: each a sum of a few dozen rounded terms
-  // bounded by those scales, with entries themselves ~|beta| eps off; 1e-14 ~ 45 eps.
-  CHECK(worst_det <= 1e-14);
-  CHECK(worst_symplectic <= 1e-14);
+  // bounded by those scales, with entries themselves ~|beta| eps off; 1e-14 ~ 45 eps in
+  // double, and the same 45 eps of the scalar in long double (only its rounding enters).
+  const double bound = 45 * static_cast<double>(std::numeric_limits<S>::epsilon());
+  INFO("det: worst |det T - 1| / prod |col| = " << worst_det << "; symplectic: " << worst_symplectic << ", bound " << bound);
+  CHECK(worst_det <= bound);
+  CHECK(worst_symplectic <= bound);
 }
 
 TEST_CASE("beam compound: the exponential form equals the minors of T computed in long double", "[elements][beam]") {

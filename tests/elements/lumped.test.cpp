@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -89,23 +90,27 @@ double ratio_spread(const Chain& chain, P&& p) {
 
 }  // namespace
 
-TEST_CASE("lumped transfer matrices are unimodular and symplectic", "[elements][lumped]") {
+TEMPLATE_TEST_CASE("lumped transfer matrices are unimodular and symplectic", "[elements][lumped]", double, long double) {
+  using S = TestType;
   // T^T J T = J with J = antidiag(1, -1, 1, -1) holds for each element because every lumped
   // element is a conservative (or, with damping, reciprocal) junction: T = I + N with J N
   // symmetric and N^2 = 0 or a product of such factors.
-  const auto j = symplectic_form();
-  const std::vector<Element> elements{PointMass{2.5, 0.3},
-                                      RotaryJoint{4.0, 0.2, 1.5, 0.1, true},
-                                      TranslationalSpring{7.0, 0.4},
-                                      RigidLink{0.35},
-                                      RigidBody{1.2, 0.05, 0.6, 0.25}};
+  const Eigen::Matrix<Complex<S>, 4, 4> j = symplectic_form().cast<Complex<S>>();
+  const S eps = std::numeric_limits<S>::epsilon();
+  const std::vector<BasicElement<S>> elements{BasicPointMass<S>{S(2.5), S(0.3)},
+                                              BasicRotaryJoint<S>{S(4), S(0.2), S(1.5), S(0.1), true},
+                                              BasicTranslationalSpring<S>{S(7), S(0.4)},
+                                              BasicRigidLink<S>{S(0.35)},
+                                              BasicRigidBody<S>{S(1.2), S(0.05), S(0.6), S(0.25)}};
   for (const auto& e : elements) {
     INFO(element_type_name(e));
-    for (const complex s : sample_s()) {
+    for (const complex sd : sample_s()) {
+      const Complex<S> s(S(sd.real()), S(sd.imag()));
       const auto t = transfer_matrix(e, s);
-      // entries are single products of parameters and s: a few eps relative to |T|^2
-      CHECK(std::abs(t.determinant() - 1.0) <= 8 * kEps * t.norm() * t.norm());
-      CHECK((t.transpose() * j * t - j).norm() <= 8 * kEps * t.norm() * t.norm());
+      // entries are single products of parameters and s: a few eps of the scalar relative to
+      // |T|^2 (nothing but its rounding enters, so the bound scales with its eps)
+      CHECK(std::abs(t.determinant() - S(1)) <= 8 * eps * t.norm() * t.norm());
+      CHECK((t.transpose() * j * t - j).norm() <= 8 * eps * t.norm() * t.norm());
     }
   }
 }
@@ -178,29 +183,32 @@ TEST_CASE("mass on a damped ground spring: m s^2 + c s + k = 0 with Re s = -c / 
   check_two_roots(oscillator, quadratic_roots(m, c, k));
 }
 
-TEST_CASE("cantilever with a tip spring to ground", "[elements][lumped]") {
+TEMPLATE_TEST_CASE("cantilever with a tip spring to ground", "[elements][lumped]", double, long double) {
+  using S = TestType;
   // A tip spring k is a tip mass with m s^2 replaced by -k (its shear jump is +k w instead of
   // m s^2 w): in the tip-body frequency equation alpha b^4 -> -kappa, kappa = k L^3 / EI, i.e.
   //   1 + cos b cosh b - (kappa / b^3) (cos b sinh b - sin b cosh b) = 0.
-  const double L = 1.2, EI = 1.5, mu = 0.9, k = 4.0;
-  const Real kappa = Real(k) * L * L * L / EI;
+  const S L = S(1.2), EI = S(1.5), mu = S(0.9), k = S(4);
+  const Real kappa = Real(k) * Real(L) * Real(L) * Real(L) / Real(EI);
   auto f = [kappa](Real b) { return flexarm_test::frequency_equation::cantilever_tip_body(b, -kappa / (b * b * b * b), 0); };
   const auto betas = flexarm_test::positive_roots(f, 6);
-  const Chain arm({Beam{L, EI, mu}, TranslationalSpring{k, 0.0}}, Boundary::clamped, Boundary::free);
-  RootSearchOptions<double> options;
+  const BasicChain<S> arm({BasicBeam<S>{L, EI, mu}, BasicTranslationalSpring<S>{k, S(0)}}, Boundary::clamped, Boundary::free);
+  RootSearchOptions<S> options;
   options.count = 12;
   const auto found = find_eigenvalues(arm, options);
   REQUIRE(found.certified);
-  const auto expected = flexarm_test::beam_spectrum(0, betas, L, EI, mu, 12);
+  const auto expected = flexarm_test::beam_spectrum(0, betas, Real(L), Real(EI), Real(mu), 12);
   double worst = 0;
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const std::complex<Real> r(found.roots[i].value.real(), found.roots[i].value.imag());
     worst = std::max(worst, static_cast<double>(std::abs(r - expected[i]) / std::abs(expected[i])));
   }
-  INFO("worst relative error " << worst);
-  // the closed-form bound of closed_forms.test.cpp (a simple root to ~2 c eps, from the
-  // conditioning of D; 1e-13 is a margin of ~100), where the former 1e-10 let five digits go
-  CHECK(worst <= 1e-13);
+  // the closed-form bound of closed_forms.test.cpp (a simple root to ~2 c eps of the scalar,
+  // from the conditioning of D, and Muller's superlinear stop below that; 450 eps, 1e-13 in
+  // double, is a margin of ~100), where the former 1e-10 let five digits go
+  const double bound = 450 * static_cast<double>(std::numeric_limits<S>::epsilon());
+  INFO("worst relative error " << worst << ", bound " << bound);
+  CHECK(worst <= bound);
 }
 
 TEST_CASE("a very stiff joint converges to the locked chain", "[elements][lumped]") {

@@ -3,23 +3,14 @@
 #include <Eigen/Eigenvalues>
 
 #include "flexarm/modal/modal_model.hpp"
+#include "support/first_roots.hpp"
 #include "support/paper_example.hpp"
 
 using namespace flexarm;
+using flexarm::testing::first_roots;
 using flexarm::testing::paper_actuators;
 using flexarm::testing::paper_arm;
 using flexarm::testing::paper_sensors;
-
-namespace {
-Eigen::VectorXcd first_roots(const Chain& chain, int n) {
-  RootSearchOptions<double> options;
-  options.count = n;
-  const auto roots = find_eigenvalues(chain, options);
-  Eigen::VectorXcd l(n);
-  for (int k = 0; k < n; ++k) l(k) = roots.roots[static_cast<std::size_t>(k)].value;
-  return l;
-}
-}  // namespace
 
 TEST_CASE("B is the residue of the exact G(s): C_j B_j = lim (s - lambda_j) G(s)", "[modal]") {
   const Chain arm = paper_arm().with_joint_gains(1, 0.1, 0.1);

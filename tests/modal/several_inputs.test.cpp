@@ -7,22 +7,16 @@
 #include <algorithm>
 
 #include "flexarm/modal/modal_model.hpp"
+#include "support/first_roots.hpp"
 #include "support/paper_example.hpp"
 
 using namespace flexarm;
+using flexarm::testing::first_roots;
 
 namespace {
 Plant two_input_plant(const Chain& arm) {
   return Plant(arm, {{SensorKind::joint_angle, 1, 0.0, "angle"}, {SensorKind::deflection, 2, 0.5, "tip"}},
                {{ActuatorKind::joint_torque, 1, 0.0, "torque"}, {ActuatorKind::point_force, 2, 0.5, "tip force"}});
-}
-Eigen::VectorXcd first_roots(const Chain& chain, int n) {
-  RootSearchOptions<double> options;
-  options.count = n;
-  const auto roots = find_eigenvalues(chain, options);
-  Eigen::VectorXcd l(n);
-  for (int k = 0; k < n; ++k) l(k) = roots.roots[static_cast<std::size_t>(k)].value;
-  return l;
 }
 }  // namespace
 
@@ -81,5 +75,61 @@ TEST_CASE("the real modal form has the modal model's eigenvalues", "[modal]") {
     REQUIRE(best >= 0);
     used[static_cast<std::size_t>(best)] = true;
     CHECK(std::abs(lambda(best) - e) <= 1e-13 * lambda.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_CASE("the fitted residues converge to the contour residues like the fit offset squared", "[modal][residues]") {
+  // The least-squares B of eq. (9) would be the exact residue if G had only the modelled poles.
+  // What the fit must absorb besides them is analytic near each pole; on the K = 4 points of a
+  // circle of radius r around lambda_j its Taylor terms (s - lambda_j)^k are orthogonal to the
+  // mode's own column 1/(s - lambda_j) except for k = K - 1, and what leaks in through the other
+  // modes' columns (smooth near lambda_j) is O(r^2) of |G|: the bias of C_j B_j is c r^2, r =
+  // offset |lambda_j|, relative to the largest residue (it does not scale with mode j's own
+  // residue). Measured on this two-input model (4 modes) and the one-input model of the paper
+  // (6 modes): relative to the largest residue, the difference falls 100-fold per decade of
+  // offset (mode 5 of the paper's model: 1.42e-7 at 1e-4, 1.42e-9 at 1e-5, so c = 14.2, the
+  // largest; modes 0..4 c <= 3.3), down to the rounding floor (~1e-11: G at 1e-5 |lambda| from
+  // a pole carries ~1e5 eps). Bound at offset o: 20 o^2 + 1e-10 (2.0e-7 at 1e-4, 2.1e-9 at
+  // 1e-5). A perturbation of B by 1e-6 (relative) moves mode 0's C_j B_j by 1.4e-7 of the
+  // largest residue: it fails the 1e-5 bound by a factor ~70, where the default offset's bias
+  // (~5e-6 of the third pair's own residue, modal_model.test.cpp) hides it.
+  const Chain arm = flexarm::testing::paper_arm().with_joint_gains(1, 0.1, 0.1);
+  struct Case {
+    const char* name;
+    Plant plant;
+    int modes;
+  };
+  const std::vector<Case> cases{{"two inputs", two_input_plant(arm), 4},
+                                {"the paper's sensors", Plant(arm, flexarm::testing::paper_sensors(), flexarm::testing::paper_actuators()), 6}};
+  for (const auto& c : cases) {
+    const auto lambda = first_roots(arm, c.modes);
+    // independent residues: contour averages of (s - lambda) G(s) on circles of 1e-4 |lambda|
+    // (16 points: exact for the Laurent terms up to degree 15, so the truncation is ~(1e-4)^16)
+    std::vector<Eigen::MatrixXcd> residues;
+    double largest = 0;
+    for (int j = 0; j < lambda.size(); ++j) {
+      Eigen::MatrixXcd residue = Eigen::MatrixXcd::Zero(c.plant.outputs(), c.plant.inputs());
+      const double radius = 1e-4 * std::abs(lambda(j));
+      const int points = 16;
+      for (int k = 0; k < points; ++k) {
+        const complex d = radius * std::polar(1.0, 2 * 3.141592653589793 * (k + 0.25) / points);
+        residue += d * transfer_function(c.plant, lambda(j) + d) / double(points);
+      }
+      largest = std::max(largest, residue.norm());
+      residues.push_back(residue);
+    }
+    for (const double offset : {1e-4, 1e-5}) {
+      FitOptions fit;
+      fit.offset = offset;
+      const auto model = build_modal_model(c.plant, lambda, fit);
+      const double bound = 20 * offset * offset + 1e-10;
+      for (int j = 0; j < lambda.size(); ++j) {
+        const Eigen::MatrixXcd ours = model.C.col(j) * model.B.row(j);
+        const double error = (ours - residues[static_cast<std::size_t>(j)]).norm() / largest;
+        INFO(c.name << ", offset " << offset << ", mode " << j << ": |C_j B_j - residue| / largest residue " << error
+                    << ", bound " << bound);
+        CHECK(error <= bound);
+      }
+    }
   }
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "flexarm/roots/search.hpp"
 
@@ -20,25 +22,33 @@ long double cantilever_beta(int n) {
 }
 }  // namespace
 
-TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 1e-13", "[roots][search]") {
-  const Chain beam({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
-  RootSearchOptions<double> options;
+TEMPLATE_TEST_CASE("first 100 clamped-free eigenvalues match the frequency equation to 450 eps", "[roots][search]", double,
+                   long double) {
+  using Scalar = TestType;
+  using S = Scalar;
+  const BasicChain<S> beam({BasicBeam<S>{S(1), S(1), S(1)}}, Boundary::clamped, Boundary::free);
+  RootSearchOptions<S> options;
   options.count = 200;  // 100 conjugate pairs
   const auto roots = find_eigenvalues(beam, options);
   REQUIRE(roots.certified);
   REQUIRE(roots.roots.size() == 200);
+  // The error of a simple root is ~2 c eps whatever the mode (closed_forms.test.cpp derives it
+  // from D's relative error c |beta| eps over its relative slope |beta| / 2): a few eps of the
+  // scalar, not growing with n up to beta = 314. Muller stops at a step below 1e-13 |s| in both
+  // scalars, but it converges superlinearly (order 1.84), so the error left after that step is
+  // ~(1e-13)^1.84, below long-double rounding too: the bound scales with the scalar's eps.
+  // 450 eps (1e-13 in double, 4.9e-17 in long double): a margin of ~100 over the measured worst,
+  // where the former 1e-10 let five digits go. The reference is Newton in long double, exact to
+  // ~1e-19, far inside the long-double bound.
+  const double bound = 450 * static_cast<double>(std::numeric_limits<S>::epsilon());
   double worst = 0;
   for (int n = 1; n <= 100; ++n) {
     const auto& r = roots.roots[static_cast<std::size_t>(2 * n - 1)].value;  // the +i member
-    const double expected = static_cast<double>(cantilever_beta(n) * cantilever_beta(n));
+    const long double expected = cantilever_beta(n) * cantilever_beta(n);
     // undamped: D is real on the imaginary axis up to rounding, so Re s is ~eps |s|
-    CHECK(std::abs(r.real()) <= 1e-13 * expected);
-    worst = std::max(worst, std::abs(r.imag() - expected) / expected);
+    CHECK(static_cast<double>(std::abs(static_cast<long double>(r.real())) / expected) <= bound);
+    worst = std::max(worst, static_cast<double>(std::abs(static_cast<long double>(r.imag()) - expected) / expected));
   }
-  INFO("worst relative error " << worst);
-  // The error of a simple root is ~2 c eps whatever the mode (closed_forms.test.cpp derives it
-  // from D's relative error c |beta| eps over its relative slope |beta| / 2): a few eps, not
-  // growing with n up to beta = 314. 1e-13: a margin of ~100 over the measured worst, where
-  // the former 1e-10 let five digits go.
-  CHECK(worst <= 1e-13);
+  INFO("worst relative error " << worst << ", bound " << bound);
+  CHECK(worst <= bound);
 }

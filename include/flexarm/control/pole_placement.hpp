@@ -409,7 +409,7 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
     const Scalar w_size = abs(w[static_cast<std::size_t>(j)]);
     const Scalar rounding = Scalar(2) * f_error * abs(pi) + gamma(4 * n + 4) * w_size;
     radius[static_cast<std::size_t>(j)] = Scalar(n) * (w_size + rounding);
-    if (!std::isfinite(static_cast<double>(radius[static_cast<std::size_t>(j)]))) return false;
+    if (!detail::is_finite(radius[static_cast<std::size_t>(j)])) return false;
   }
   for (int j = 0; j < n; ++j)
     for (int k = j + 1; k < n; ++k)
@@ -565,7 +565,7 @@ PolePlacement<Scalar> ackermann(const Eigen::Matrix<Complex<Scalar>, Eigen::Dyna
   p.col(0) = b;
   for (int k = 1; k < n; ++k) p.col(k) = a * p.col(k - 1);
   const Scalar cond = detail::condition_number<Scalar>(p);
-  if (!std::isfinite(static_cast<double>(cond))) {
+  if (!detail::is_finite(cond)) {
     out.warning = "the model is not controllable from this input (singular controllability matrix)";
     return out;
   }
@@ -660,7 +660,7 @@ PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a,
     const Scalar huge = Scalar(1) / NumericTraits<Scalar>::epsilon();
     for (int j = 0; j < n; ++j) {
       const Scalar k = es.eigenvectors().col(j).norm() * left.row(j).norm();
-      kappa.push_back(std::isfinite(static_cast<double>(k)) && k < huge ? k : std::numeric_limits<Scalar>::infinity());
+      kappa.push_back(detail::is_finite(k) && k < huge ? k : std::numeric_limits<Scalar>::infinity());
     }
   }
   judge_placement<Scalar>(out, poles, kappa, Scalar(0), false, options, scale);
@@ -736,7 +736,7 @@ PolePlacement<Scalar> place_hessenberg_single_input(const PlacementMatrix<Scalar
       z(n) = 0;
     }
     const Scalar size = z.tail(n).norm();
-    if (!(size > Scalar(0)) || !std::isfinite(static_cast<double>(size))) {
+    if (!(size > Scalar(0)) || !detail::is_finite(size)) {
       out.warning = "the closed-loop eigenvector of a requested pole overflows: the placement is too ill-conditioned";
       return out;
     }
@@ -782,7 +782,7 @@ PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scala
   FLEXARM_CHECK(a.cols() == n && b.size() == n, "A, b", "A must be n x n and b of length n");
   FLEXARM_CHECK(n >= 1, "A", "needs at least one state");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
-  for (const auto& p : poles) FLEXARM_CHECK(std::isfinite(static_cast<double>(std::abs(p))), "poles", "must be finite");
+  for (const auto& p : poles) FLEXARM_CHECK(detail::is_finite(std::abs(p)), "poles", "must be finite");
   // a diagonal A has exact zeros off the diagonal: only its diagonal needs the finiteness check
   const bool diagonal = detail::is_diagonal_matrix<Scalar>(a);
   FLEXARM_CHECK((diagonal ? a.diagonal().allFinite() : a.allFinite()) && b.allFinite(), "A, b", "must be finite");
@@ -886,7 +886,7 @@ EigenvectorSpace<Scalar> eigenvector_space(const PlacementMatrix<Scalar>& h, con
           s.basis.col(c) -= proj * s.basis.col(k);
         }
       const Scalar size = s.basis.col(c).norm();
-      independent = size > Scalar(0) && std::isfinite(static_cast<double>(size));
+      independent = size > Scalar(0) && detail::is_finite(size);
       r(c, c) = size;
       if (independent) s.basis.col(c) /= size;
     }
@@ -942,7 +942,7 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
   FLEXARM_CHECK(m >= 1 && m <= n, "B", "needs between 1 and n columns");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
   FLEXARM_CHECK(a.allFinite() && b.allFinite(), "A, B", "must be finite");
-  for (const auto& p : poles) FLEXARM_CHECK(std::isfinite(static_cast<double>(std::abs(p))), "poles", "must be finite");
+  for (const auto& p : poles) FLEXARM_CHECK(detail::is_finite(std::abs(p)), "poles", "must be finite");
   if (m == 1) return place_poles_single_input<Scalar>(a, b.col(0), poles, options);
   if (m == n) return detail::place_square<Scalar>(a, b, poles, options);
 
@@ -1047,7 +1047,7 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
       const auto& s = space[static_cast<std::size_t>(j)];
       V c = s.basis.adjoint() * g.row(j).adjoint();  // projection of the normal of the others
       const Scalar size = c.norm();
-      if (!(size > Scalar(0)) || !std::isfinite(static_cast<double>(size))) continue;
+      if (!(size > Scalar(0)) || !detail::is_finite(size)) continue;
       c /= size;
       const V xj = s.basis * c;
       const V previous = x.col(j);

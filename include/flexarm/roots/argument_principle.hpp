@@ -85,7 +85,7 @@ RootCount<Scalar> count_roots_in_disc(F&& f, Complex<Scalar> center, Scalar radi
       }
       const Scalar m = (iv.a + iv.b) / 2;
       const C vm = at(m);
-      if (vm == C(0) || !std::isfinite(static_cast<double>(abs(vm)))) {
+      if (vm == C(0) || !detail::is_finite(abs(vm))) {
         ok = false;
         break;
       }

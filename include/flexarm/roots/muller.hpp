@@ -89,7 +89,7 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
       step *= options.max_step / abs(step);
     const C x3 = x2 + step;
     const Scalar size = abs(step);
-    if (!std::isfinite(static_cast<double>(abs(x3)))) {
+    if (!detail::is_finite(abs(x3))) {
       result.root = x2;
       result.status = Status::failed;
       return result;
@@ -105,8 +105,8 @@ MullerResult<Scalar> muller(F&& f, Complex<Scalar> x0, Complex<Scalar> x1, Compl
     g1 = g2;
     x2 = x3;
     g2 = f(x2);
-    if (!std::isfinite(static_cast<double>(abs(g2.mantissa))) ||
-        !std::isfinite(static_cast<double>(g2.log_scale))) {
+    if (!detail::is_finite(abs(g2.mantissa)) ||
+        !detail::is_finite(g2.log_scale)) {
       result.root = x1;
       result.status = Status::failed;
       return result;

@@ -116,7 +116,7 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
   const Scalar omega1 = omega_at(Scalar(0.5));
   // seeds are spaced from omega1 (zero or inf would never end the real-axis sweep); validated
   // beams keep it inside the range (BasicBeam::max_frequency_decades)
-  FLEXARM_CHECK(std::isfinite(static_cast<double>(omega1)) && omega1 > 0, "chain",
+  FLEXARM_CHECK(detail::is_finite(omega1) && omega1 > 0, "chain",
                 "the frequency scale of the chain's beams (" << omega1 << " rad/s) is out of range");
 
   // roots at the origin: exact zero of D(0), multiplicity from a count in a tiny disc
