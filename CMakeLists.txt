@@ -12,6 +12,8 @@ option(FLEXARM_BUILD_APPS "Build flexarm_design and the benchmarks" ${FLEXARM_TO
 option(FLEXARM_BUILD_PYTHON "Build the pyflexarm extension" OFF)
 option(FLEXARM_WERROR "Treat warnings in flexarm's own targets as errors" OFF)
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+option(FLEXARM_BUILD_LIBRARY "Build libflexarm (flexarm::flexarm, flexarm::shared); OFF: flexarm::flexarm is header-only" ON)
+option(FLEXARM_LIBRARY_PCH "Precompiled extern-template header for flexarm's own targets (apps, bindings, flexarm::io)" ON)
 set(FLEXARM_SANITIZE "" CACHE STRING "Sanitizers for flexarm's own targets, e.g. address,undefined")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -22,18 +24,59 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FlexarmWarnings)
+include(FlexarmLibrary)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 
-# The numerical core: header-only.
-add_library(flexarm INTERFACE)
-add_library(flexarm::flexarm ALIAS flexarm)
-target_include_directories(flexarm INTERFACE
+# The numerical core.
+# - flexarm::headers: header-only, every template instantiated where it is used (any scalar).
+# - flexarm::flexarm (static, position-independent) and flexarm::shared (libflexarm.so): the same
+#   headers plus libflexarm, which holds the heavy templates for double (and the chain, the search
+#   and the responses for long double) compiled once; FLEXARM_COMPILED_LIBRARY turns on their
+#   `extern template` declarations (flexarm/design/extern_templates.hpp, included by flexarm/flexarm.hpp),
+#   so a user's file that calls design() compiles in seconds instead of minutes.
+add_library(flexarm_headers INTERFACE)
+add_library(flexarm::headers ALIAS flexarm_headers)
+set_target_properties(flexarm_headers PROPERTIES EXPORT_NAME headers)
+target_include_directories(flexarm_headers INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(flexarm INTERFACE Eigen3::Eigen)
-target_compile_features(flexarm INTERFACE cxx_std_17)
+target_link_libraries(flexarm_headers INTERFACE Eigen3::Eigen)
+target_compile_features(flexarm_headers INTERFACE cxx_std_17)
+
+if(FLEXARM_BUILD_LIBRARY)
+  # compiled once, for both libraries (position-independent, so the static one links into the
+  # Python extension and other shared objects)
+  add_library(flexarm_objects OBJECT
+    src/instantiations/double.cpp
+    src/instantiations/long_double.cpp)
+  set_target_properties(flexarm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(flexarm_objects PUBLIC flexarm_headers)
+  target_compile_definitions(flexarm_objects PUBLIC FLEXARM_COMPILED_LIBRARY)
+  flexarm_project_warnings(flexarm_objects)
+
+  add_library(flexarm STATIC $<TARGET_OBJECTS:flexarm_objects>)
+  add_library(flexarm_shared SHARED $<TARGET_OBJECTS:flexarm_objects>)
+  add_library(flexarm::shared ALIAS flexarm_shared)
+  set_target_properties(flexarm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(flexarm_shared PROPERTIES EXPORT_NAME shared OUTPUT_NAME flexarm
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  set(flexarm_libraries flexarm flexarm_shared)
+  foreach(lib IN LISTS flexarm_libraries)
+    target_link_libraries(${lib} PUBLIC flexarm_headers)
+    target_compile_definitions(${lib} INTERFACE FLEXARM_COMPILED_LIBRARY)
+    # the sanitizers' link flags (the objects carry their compile flags)
+    flexarm_project_warnings(${lib})
+  endforeach()
+else()
+  # header-only: flexarm::flexarm is flexarm::headers (the fuzzer build, or no compiled library wanted)
+  add_library(flexarm INTERFACE)
+  target_link_libraries(flexarm INTERFACE flexarm_headers)
+  set(flexarm_libraries flexarm)
+endif()
+add_library(flexarm::flexarm ALIAS flexarm)
+set_target_properties(flexarm PROPERTIES EXPORT_NAME flexarm)
 
 # JSON specs and reports: compiled.
 add_library(flexarm_io
@@ -46,6 +89,7 @@ add_library(flexarm::io ALIAS flexarm_io)
 set_target_properties(flexarm_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(flexarm_io PUBLIC flexarm nlohmann_json::nlohmann_json)
 flexarm_project_warnings(flexarm_io)
+flexarm_use_library(flexarm_io <nlohmann/json.hpp>)
 
 if(FLEXARM_BUILD_APPS)
   add_subdirectory(apps)
@@ -66,9 +110,10 @@ endif()
 
 # Install and export so that find_package(flexarm) works for consumers.
 install(DIRECTORY include/flexarm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS flexarm flexarm_io EXPORT flexarmTargets
+install(TARGETS flexarm_headers ${flexarm_libraries} flexarm_io EXPORT flexarmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT flexarmTargets NAMESPACE flexarm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexarm)
 configure_package_config_file(cmake/flexarmConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flexarmConfig.cmake

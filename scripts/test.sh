@@ -97,8 +97,10 @@ if wants fuzz; then
   stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s)"
   CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF \
+    -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF -DFLEXARM_BUILD_LIBRARY=OFF \
     -DFLEXARM_SANITIZE=address,undefined,fuzzer-no-link >/dev/null
+  # header-only (FLEXARM_BUILD_LIBRARY=OFF): the fuzzer reaches the parser and the analysis, whose
+  # templates its own files instantiate; libflexarm would add the design loop and the placement
   cmake --build build/fuzz -j "$jobs" --target fuzz_spec
   corpus=build/fuzz/corpus
   rm -rf "$corpus" && mkdir -p "$corpus"

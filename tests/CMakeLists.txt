@@ -58,6 +58,7 @@ add_test(NAME consumer:find_package
   COMMAND ${CMAKE_COMMAND}
     -DFLEXARM_BINARY_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DFLEXARM_LIBRARY=${FLEXARM_BUILD_LIBRARY}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer:find_package PROPERTIES TIMEOUT 600)

@@ -1,4 +1,4 @@
-# pyflexarm._core: one extension module over the header-only core and flexarm::io.
+# pyflexarm._core: one extension module over libflexarm (flexarm::flexarm, static) and flexarm::io.
 # Built by `pip install .` (scikit-build-core, see pyproject.toml) or by any CMake build with
 # -DFLEXARM_BUILD_PYTHON=ON.
 
@@ -40,6 +40,10 @@ pybind11_add_module(_core MODULE
 target_link_libraries(_core PRIVATE flexarm::flexarm flexarm::io)
 target_compile_definitions(_core PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
 flexarm_project_warnings(_core)
+# the bind_<area>.cpp files link the design loop, the placement, the modal fit and the search
+# from libflexarm instead of instantiating them again (their compile time was ~560 s of CPU);
+# pybind11 first in the precompiled header, as in bindings.hpp (Python.h before the standard headers)
+flexarm_use_library(_core <pybind11/pybind11.h> <pybind11/complex.h> <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/stl.h>)
 
 # The wheel holds the package (bindings/python/pyflexarm, see pyproject.toml) and this module
 # next to its __init__.py; the component keeps the C++ headers and libraries out of the wheel.

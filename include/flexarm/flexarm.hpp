@@ -22,3 +22,7 @@
 #include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_spec.hpp"
 #include "flexarm/design/design_loop.hpp"
+
+// Linked against the compiled library (flexarm::flexarm): the heavy templates for double and
+// long double come from libflexarm, not from this translation unit.
+#include "flexarm/design/extern_templates.hpp"

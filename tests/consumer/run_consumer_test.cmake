@@ -1,5 +1,5 @@
 # Installs the flexarm build tree into a scratch prefix, then configures, builds and runs the
-# consumer project against it.
+# consumer project against it (the compiled library static and shared, and header-only).
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${FLEXARM_BINARY_DIR} --prefix ${WORK_DIR}/prefix
   RESULT_VARIABLE rc)
@@ -15,11 +15,37 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIAB
 if(rc)
   message(FATAL_ERROR "building the consumer failed: ${rc}")
 endif()
-execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "the consumer ran but failed: ${rc}")
+set(executables consumer readme_example headers_only)
+if(FLEXARM_LIBRARY)
+  list(APPEND executables readme_example_shared)
 endif()
-execute_process(COMMAND ${WORK_DIR}/build/readme_example RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "the README's C++ snippet ran but did not design case 2: ${rc}")
+foreach(exe IN LISTS executables)
+  execute_process(COMMAND ${WORK_DIR}/build/${exe} RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "${exe} ran but failed: ${rc} (readme_example*: the README's C++ snippet did not design case 2)")
+  endif()
+endforeach()
+
+# The snippet's object file against flexarm::flexarm refers to design<double> and
+# find_eigenvalues<double> (U) and defines neither (no W/T): the extern templates took effect,
+# so its compile time is the headers' parse, not the instantiation of the design loop.
+if(NOT FLEXARM_LIBRARY)
+  return()  # header-only build (FLEXARM_BUILD_LIBRARY=OFF): nothing is extern
+endif()
+find_program(FLEXARM_NM NAMES nm llvm-nm)
+file(GLOB_RECURSE object ${WORK_DIR}/build/CMakeFiles/readme_example.dir/*.o)
+if(FLEXARM_NM AND object)
+  execute_process(COMMAND ${FLEXARM_NM} -C ${object} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "${FLEXARM_NM} ${object} failed: ${rc}")
+  endif()
+  foreach(fn "flexarm::design<double>" "flexarm::find_eigenvalues<double>")
+    string(REGEX MATCH "\n *U [^\n]*${fn}\\(" undefined "\n${symbols}")
+    string(REGEX MATCH "\n[0-9a-f]+ [TWtw] [^\n]*${fn}\\(" defined "\n${symbols}")
+    if(NOT undefined OR defined)
+      message(FATAL_ERROR "readme_example against flexarm::flexarm instantiates ${fn} itself (the extern templates of flexarm/design/extern_templates.hpp did not apply)")
+    endif()
+  endforeach()
+else()
+  message(FATAL_ERROR "no nm to check the snippet's object file (${FLEXARM_NM}, ${object})")
 endif()
