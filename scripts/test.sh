@@ -9,7 +9,7 @@
 #   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1;
 #      every test but the find_package consumer, which builds its own project);
 #   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
-#      the analysis, seeded from examples/specs and tests/data/bad;
+#      the analysis, seeded from examples/specs and tests/data/bad (header-only: no libflexarm);
 #   6. Debian's own /usr/bin/python3 first on the PATH (PEP 668, EXTERNALLY-MANAGED): setup.sh
 #      into a second venv (run in the background from the start: it is mostly downloads), the
 #      built wheel and the quick Python tests in it, and scripts/run_example.sh.
