@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // libflexarm: every template of flexarm/design/extern_templates.hpp for double, in one translation
 // unit. One, not one per list: the lists share Eigen's SVD, eigen-solvers and LU for complex
-// dynamic matrices, which each translation unit would instantiate again (split in five, the
-// sources took 1.7 times the CPU time of this one).
+// dynamic matrices, which each translation unit would instantiate again (at -O2: 156 s of CPU
+// for this file; the modal model, the placement and the design loop in three files, 204 s).
 #include "flexarm/flexarm.hpp"
 
 #ifndef FLEXARM_COMPILED_LIBRARY
