@@ -9,7 +9,7 @@
 #   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1;
 #      every test but the find_package consumer, which builds its own project);
 #   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
-#      the analysis, seeded from examples/specs and tests/data/bad;
+#      the analysis, seeded from examples/specs and tests/data/bad (header-only: no libflexarm);
 #   6. Debian's own /usr/bin/python3 first on the PATH (PEP 668, EXTERNALLY-MANAGED): setup.sh
 #      into a second venv (run in the background from the start: it is mostly downloads), the
 #      built wheel and the quick Python tests in it, and scripts/run_example.sh.
@@ -97,8 +97,10 @@ if wants fuzz; then
   stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s)"
   CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF \
+    -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF -DFLEXARM_BUILD_LIBRARY=OFF \
     -DFLEXARM_SANITIZE=address,undefined,fuzzer-no-link >/dev/null
+  # header-only (FLEXARM_BUILD_LIBRARY=OFF): the fuzzer reaches the parser and the analysis, whose
+  # templates its own files instantiate; libflexarm would add the design loop and the placement
   cmake --build build/fuzz -j "$jobs" --target fuzz_spec
   corpus=build/fuzz/corpus
   rm -rf "$corpus" && mkdir -p "$corpus"
