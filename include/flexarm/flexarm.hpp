@@ -22,6 +22,8 @@
 #include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_spec.hpp"
 #include "flexarm/design/design_loop.hpp"
+#include "flexarm/design/robustness.hpp"
+#include "flexarm/analysis/analysis.hpp"
 
 // Linked against the compiled library (flexarm::flexarm): the heavy templates for double and
 // long double come from libflexarm, not from this translation unit.
