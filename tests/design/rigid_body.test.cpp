@@ -60,10 +60,11 @@ TEST_CASE("a free joint's double root at 0 becomes a rigid-body pair with the hi
   // theta / tau -> 1 / (J s^2) as s -> 0: C_q B_v is the residue 1/J. The points on the circle
   // (radius 1e-3 of the frequency scale, pi^2) are equally spaced, so the elastic modes'
   // smooth remainder G_e(s) = G_e(0) + O(s^2) aliases into neither 1/s nor 1/s^2 (8 points):
-  // what is left is rounding amplified by the fit's conditioning, measured 1e-11
+  // what is left is rounding amplified by the fit's conditioning (measured 5e-17; the 1/s
+  // coefficient, which carries the remainder's odd part, 1.3e-14)
   const complex residue = model.C(0, 0) * model.B(1, 0);
-  CHECK(std::abs(residue - 1.0 / kOuterInertia) < 1e-9 * (1.0 / kOuterInertia));
-  CHECK(std::abs(model.C(0, 0) * model.B(0, 0)) < 1e-9 / kOuterInertia);  // no 1/s term: nothing dissipates
+  CHECK(std::abs(residue - 1.0 / kOuterInertia) < 1e-13 * (1.0 / kOuterInertia));
+  CHECK(std::abs(model.C(0, 0) * model.B(0, 0)) < 1e-12 / kOuterInertia);  // no 1/s term: nothing dissipates
   // and the exact G agrees: s^2 theta/tau at s = 1e-4 i is 1/J + O(s^2)
   const complex s(0, 1e-4);
   const complex exact = s * s * transfer_function(plant, s)(0, 0);
@@ -85,21 +86,22 @@ TEST_CASE("case 2 with a free joint designs to the same total stiffness and damp
   CHECK(free.iterations.size() == paper.iterations.size());  // 5 iterations, as Table 4-2
   // the characteristic function depends on k + kp alone: the designs meet the same targets to
   // the loop's tolerance (1e-6), so the totals agree to it times the gains' sensitivity
-  // (measured 3e-11)
+  // (measured 2.4e-11 and 1.9e-11)
   const double total_free = free.position_gain, total_paper = 1e-6 + paper.position_gain;
   CHECK(std::abs(total_free - total_paper) < 1e-5 * total_paper);
   CHECK(std::abs(free.velocity_gain - paper.velocity_gain) < 1e-5 * paper.velocity_gain);
-  // the exact one-joint solution is the independent route
+  // the exact one-joint solution is the independent route (measured 4.7e-8, 4.2e-8: the loop
+  // stops within 1e-6 of the poles)
   REQUIRE(free.exact.has_value());
   REQUIRE(free.exact->gains.status == Status::converged);
   CHECK(std::abs(free.position_gain - free.exact->gains.position_gain) < 1e-5 * total_free);
   CHECK(std::abs(free.velocity_gain - free.exact->gains.velocity_gain) < 1e-5 * free.velocity_gain);
   // iteration 1 designs on the rigid pair alone, 1/(J s^2): J s^2 + kv s + kp = J (s - p)(s - conj p)
-  // gives kp = J |p|^2, kv = 2 J |Re p|, up to the fit's error (measured 1e-12)
+  // gives kp = J |p|^2, kv = 2 J |Re p|, up to the fit's error (measured 3.6e-16 and 1.8e-14)
   const auto& first = free.iterations[1];
   const double magnitude2 = 1.36 * 1.36 * 2;
-  CHECK(std::abs(first.position_gain - kOuterInertia * magnitude2) < 1e-8 * kOuterInertia * magnitude2);
-  CHECK(std::abs(first.velocity_gain - kOuterInertia * 2 * 1.36) < 1e-8 * kOuterInertia * 2 * 1.36);
+  CHECK(std::abs(first.position_gain - kOuterInertia * magnitude2) < 1e-12 * kOuterInertia * magnitude2);
+  CHECK(std::abs(first.velocity_gain - kOuterInertia * 2 * 1.36) < 1e-12 * kOuterInertia * 2 * 1.36);
 }
 
 TEST_CASE("a damped free joint has a simple root at 0 and designs like a stiff one", "[design][rigid]") {
@@ -113,7 +115,8 @@ TEST_CASE("a damped free joint has a simple root at 0 and designs like a stiff o
   REQUIRE(result.status == Status::converged);
   CHECK(result.specification_met);
   REQUIRE(result.exact.has_value());
-  // the exact gains are totals over the joint's own c = 0.05 the same way
+  // the exact gains are totals over the joint's own c = 0.05 the same way (4 iterations;
+  // measured 1.6e-7, 1.1e-7)
   CHECK(std::abs(result.position_gain - result.exact->gains.position_gain) < 1e-5 * std::abs(result.position_gain));
   CHECK(std::abs(result.velocity_gain - result.exact->gains.velocity_gain) < 1e-5 * std::abs(result.velocity_gain));
 }

@@ -76,8 +76,18 @@ def test_analyze_agrees_with_cli(cli: Path, path: Path) -> None:
     assert roots.certified == report["certificate"]["certified"]
     assert roots.radius == report["certificate"]["radius"]
     for mode in report.get("mode_shapes", []):
-        s = cli_values[mode["eigenvalue_index"]]
-        shape = fa.mode_shape(spec.chain, s, options.points_per_element)
+        index = mode["eigenvalue_index"]
+        s = cli_values[index]
+        # a repeated root (the rigid-body motions at s = 0) has its independent shapes, one per
+        # index of its run in the list (mode_shapes, as the report takes them)
+        first = index
+        while first > 0 and cli_values[first - 1] == s:
+            first -= 1
+        shape = (
+            fa.mode_shapes(spec.chain, s, options.points_per_element)[index - first]
+            if cli_values.count(s) > 1
+            else fa.mode_shape(spec.chain, s, options.points_per_element)
+        )
         np.testing.assert_array_equal(shape.z, mode["samples"]["z"])
         np.testing.assert_array_equal(shape.w, [complex_of(w) for w in mode["samples"]["w"]])
         np.testing.assert_array_equal(shape.M, [complex_of(m) for m in mode["samples"]["M"]])
