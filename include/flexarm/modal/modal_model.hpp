@@ -65,21 +65,18 @@ struct ModalModel {
                                                           : std::numeric_limits<Scalar>::infinity();
   }
 
-  /// (sI - A)^{-1} X for the block-diagonal A: 1/(s - lambda) per state, and per rigid-body
-  /// pair [1/s, 1/s^2; 0, 1/s].
-  ComplexMatrix<Scalar> resolvent_times(const Complex<Scalar>& s, const ComplexMatrix<Scalar>& x) const {
-    ComplexMatrix<Scalar> y(x.rows(), x.cols());
-    for (int j = 0; j < eigenvalues.size(); ++j) y.row(j) = x.row(j) / (s - eigenvalues(j));
-    for (int k = 0; k < rigid_modes; ++k) y.row(2 * k) += x.row(2 * k + 1) / (s * s);
-    return y;
+  /// C (sI - A)^{-1}, p x n: column j is C_j / (s - lambda_j), and a rigid-body pair's rate
+  /// column adds C_q / s^2 (the inverse of [s, -1; 0, s] is [1/s, 1/s^2; 0, 1/s]). The fit's
+  /// rows at each sample point (eq. 9) and, times B, the model's G.
+  ComplexMatrix<Scalar> output_resolvent(const Complex<Scalar>& s) const {
+    ComplexMatrix<Scalar> x(C.rows(), C.cols());
+    for (int j = 0; j < C.cols(); ++j) x.col(j) = C.col(j) / (s - eigenvalues(j));
+    for (int q = 0; q < rigid_modes; ++q) x.col(2 * q + 1) += C.col(2 * q) / (s * s);
+    return x;
   }
 
   /// G_n(s) = C (sI - A)^{-1} B, eq. (5).
-  ComplexMatrix<Scalar> transfer_function(const Complex<Scalar>& s) const {
-    if (rigid_modes > 0) return C * resolvent_times(s, B);
-    Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> d = (s - eigenvalues.array()).inverse().matrix();
-    return C * d.asDiagonal() * B;
-  }
+  ComplexMatrix<Scalar> transfer_function(const Complex<Scalar>& s) const { return output_resolvent(s) * B; }
 
   /// See RealModalModel. Requires the eigenvalues to be real or in adjacent conjugate pairs
   /// (as find_eigenvalues orders them); throws otherwise.
@@ -130,20 +127,13 @@ int leading_zeros(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& eigen
   return zeros;
 }
 
-/// The frequency of the chain's first elastic modes in order of magnitude: (pi / sum L (mu/EI)^(1/4))^2,
-/// where beam modes come once per pi of total beta (1 for a chain without beams).
-template <class Scalar>
-Scalar frequency_scale(const BasicChain<Scalar>& chain) {
-  const Scalar g = beta_growth(chain), pi = Scalar(3.14159265358979323846264338327950288L);
-  return g > Scalar(0) ? (pi / g) * (pi / g) : Scalar(1);
-}
-
-/// Roots of D(s) at s = 0 with multiplicity: the argument principle on a circle far inside the
-/// nearest elastic root (1e-7 of the frequency scale, as the search takes it).
+/// Roots of D(s) at s = 0 with multiplicity: the argument principle in the disc the search
+/// counts them in (Tolerances::zero_disc of omega1, far inside the nearest elastic root).
 template <class Scalar>
 int zero_multiplicity(const BasicChain<Scalar>& chain) {
   const auto d = [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).value; };
-  const auto count = count_roots_in_disc<Scalar>(d, Complex<Scalar>(0), Scalar(1e-7) * frequency_scale(chain) / Scalar(4), true);
+  const Scalar omega1 = mode_count_frequency(beta_growth(chain), Scalar(0.5));
+  const auto count = count_roots_in_disc<Scalar>(d, Complex<Scalar>(0), omega1 * Tolerances<Scalar>::zero_disc(), true);
   FLEXARM_CHECK(count.status == Status::converged, "eigenvalues", "the roots at s = 0 could not be counted (a root on the counting circle)");
   return count.count;
 }
@@ -239,7 +229,10 @@ ModalModel<Scalar> build_modal_model(const BasicPlant<Scalar>& plant,
   const int zeros = detail::leading_zeros(eigenvalues);
   for (int j = zeros; j < n; ++j) model.C.col(j) = mode_outputs(plant, eigenvalues(j));
   if (zeros > 0) detail::rigid_body_states(plant, zeros, model);
-  model.sample_points = detail::fit_sample_points(eigenvalues, fit, detail::frequency_scale(plant.chain()));
+  // around s = 0 the circle takes the frequency of the chain's first elastic mode in order of
+  // magnitude (mode count 1)
+  const Scalar zero_scale = detail::mode_count_frequency(detail::beta_growth(plant.chain()), Scalar(1));
+  model.sample_points = detail::fit_sample_points(eigenvalues, fit, zero_scale);
   const int r = static_cast<int>(model.sample_points.size());
   ComplexMatrix<Scalar> x(p * r, n), g(p * r, m);
   for (int k = 0; k < r; ++k) {
@@ -255,10 +248,7 @@ ModalModel<Scalar> build_modal_model(const BasicPlant<Scalar>& plant,
     if (!gk) throw pole_error("fit: every turn of the sample point about eigenvalue " + std::to_string(k / fit.points_per_eigenvalue) +
                               " met an eigenvalue of the chain");
     g.middleRows(k * p, p) = *gk;
-    // row block k of X is C (sI - A)^{-1}: C_j / (s - lambda_j), and for a rigid-body pair's
-    // rate state C_q / s^2 + C_v / s
-    for (int j = 0; j < n; ++j) x.block(k * p, j, p, 1) = model.C.col(j) / (s - eigenvalues(j));
-    for (int q = 0; q < model.rigid_modes; ++q) x.block(k * p, 2 * q + 1, p, 1) += model.C.col(2 * q) / (s * s);
+    x.middleRows(k * p, p) = model.output_resolvent(s);
   }
   Eigen::BDCSVD<ComplexMatrix<Scalar>> svd(x, Eigen::ComputeThinU | Eigen::ComputeThinV);
   model.B = svd.solve(g);

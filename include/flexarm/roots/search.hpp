@@ -85,6 +85,16 @@ Scalar beta_growth(const BasicChain<Scalar>& chain) {
   return g;
 }
 
+/// omega at mode count phi, for a chain of beta_growth g: (pi phi / g)^2; a chain without beams
+/// gets log-spaced frequencies, 10^(phi - 3). The search spaces its seeds by it, and its value at
+/// phi = 1/2 (omega1) is the scale of the disc that counts the roots at s = 0.
+template <class Scalar>
+Scalar mode_count_frequency(Scalar g, Scalar phi) {
+  using std::pow;
+  const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
+  return g > 0 ? pow(pi * phi / g, Scalar(2)) : pow(Scalar(10), phi - Scalar(3));
+}
+
 /// The found roots (upper members) with their conjugates and the zero root's multiplicity, in
 /// the order of RootOrder; each carries the iterations of the run that found it.
 template <class Scalar>
@@ -191,11 +201,7 @@ class EigenvalueSearch {
     return f_(s);
   }
   /// omega at mode count phi; chains without beams get a unit scale and log-spaced seeds
-  Scalar omega_at(Scalar phi) const {
-    using std::pow;
-    const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
-    return g_ > 0 ? pow(pi * phi / g_, Scalar(2)) : pow(Scalar(10), phi - Scalar(3));
-  }
+  Scalar omega_at(Scalar phi) const { return mode_count_frequency(g_, phi); }
 
   // --- deflation ---------------------------------------------------------------------------
 
