@@ -133,6 +133,12 @@ void check_oscillator(Scalar tolerance) {
   CHECK(max_abs_difference(impulse.outputs, 0, h) <= tolerance);
   CHECK(max_abs_difference(impulse.outputs, 1, hr) <= tolerance);
   CHECK(max_abs_difference(smooth.outputs, 0, q) <= tolerance);
+  // released from the static deflection under u = 0.5: (0.5 / k) - 0.5 x the step's closed form
+  const auto release = release_response(expansion, 0, Scalar(0.5), t);
+  std::vector<Scalar> free_vibration;
+  for (const Scalar x : t) free_vibration.push_back(static_cast<Scalar>(ld(0.5) / truth.k - ld(0.5) * truth.step(x)));
+  CHECK(max_abs_difference(release.outputs, 0, free_vibration) <= tolerance);
+  CHECK(std::abs(static_gain(expansion)(0, 0).real() - 1 / k) <= tolerance);
   // two poles are all of G: the remainder and hence the estimate vanish to rounding
   CHECK(step.error_estimate(0) <= tolerance);
   CHECK(smooth.error_estimate(0) <= tolerance);
@@ -505,6 +511,7 @@ TEST_CASE("time response: the paper's arm against an exact-exponential FE integr
     double static_value = expansion.remainder[0](0, 0).real();
     for (const auto& term : expansion.terms) static_value -= (term.pair ? 2 : 1) * (term.laurent[0](0, 0) / term.pole).real();
     CHECK(std::abs(static_value - 1 / (1e-6 + gains.position_gain)) <= 1e-12 / gains.position_gain);
+    CHECK(std::abs(static_gain(expansion)(0, 0).real() - static_value) <= 1e-15 * static_value);
 
     // a smooth command of the joint angle, r the quintic move over 2 s, through the loop:
     // u = kp r + kv r'
@@ -531,6 +538,20 @@ TEST_CASE("time response: the paper's arm against an exact-exponential FE integr
       CHECK(error_fine <= 2 * fe_change / 15 + 2 * y.error_estimate(i));
       // the issue's target, 1e-8 against the (extrapolated) reference over 100 periods
       CHECK(error_extrapolated <= 1e-8);
+    }
+    if (c.kv_scale != 1.0) continue;
+    // a torque step excites every mode: the N = 40 poles leave the ringing of the rest (e_0 at
+    // t = 0, 3.6e-5 for the angle) and the FE model's high modes are wrong; the FE's change from
+    // 12 to 24 elements bounds its error (it converges at least 4 times per halving here)
+    const auto torque_step = time_response(expansion, step_input(0, 1.0), t);
+    const Eigen::MatrixXd step_coarse = fe_response(closed, 12, {1.0}, duration, {1.0}, step, steps);
+    const Eigen::MatrixXd step_fine = fe_response(closed, 24, {1.0}, duration, {1.0}, step, steps);
+    for (int i : {0, 2}) {  // the rate's step (the angle's impulse response) is not resolved at t = 0+
+      const double fe_change = (step_fine.row(i) - step_coarse.row(i)).cwiseAbs().maxCoeff();
+      const double error_fine = (step_fine.row(i) - torque_step.outputs.row(i)).cwiseAbs().maxCoeff();
+      std::printf("time_response paper arm case 2, torque step, %s: |FE24 - exact| %.2e (FE12 - FE24: %.2e), estimate %.2e\n",
+                  names[i], error_fine, fe_change, torque_step.error_estimate(i));
+      CHECK(error_fine <= 1.5 * torque_step.error_estimate(i) + fe_change);
     }
   }
 }
@@ -578,4 +599,8 @@ TEST_CASE("time response: bad input is refused naming the field", "[time_respons
   const auto free_body = pole_expansion(oscillator<double>(0, 0, 2), options);
   CHECK(free_body.status == Status::failed);
   CHECK_THROWS_WITH(time_response(free_body, step_input(0, 1.0), {1.0}), Catch::StartsWith("expansion"));
+  // a rigid-body plant has no static equilibrium to release from
+  const auto damped_body = pole_expansion(oscillator<double>(0, 0.1, 2), options);
+  REQUIRE(damped_body.status == Status::converged);
+  CHECK_THROWS_WITH(release_response(damped_body, 0, 1.0, {1.0}), Catch::StartsWith("expansion"));
 }

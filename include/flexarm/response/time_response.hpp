@@ -682,6 +682,46 @@ TimeResponse<Scalar> time_response(const PoleExpansion<Scalar>& expansion, const
   return out;
 }
 
+/// \brief G(0) from the expansion: G_N(0) + e_0 = e_0 - sum c_{-1} / lambda (exact whatever N is).
+/// \throws invalid_argument naming "expansion" if s = 0 is a pole (rigid-body motion: no static
+///   equilibrium) or the expansion failed
+template <class Scalar>
+ComplexMatrix<Scalar> static_gain(const PoleExpansion<Scalar>& expansion) {
+  FLEXARM_CHECK(expansion.status != Status::failed && !expansion.terms.empty(), "expansion",
+                "the pole expansion failed: " << expansion.message);
+  ComplexMatrix<Scalar> g = expansion.remainder[0];
+  for (const auto& term : expansion.terms) {
+    FLEXARM_CHECK(term.pole != Complex<Scalar>(0), "expansion",
+                  "s = 0 is a pole (rigid-body motion): there is no static equilibrium under a constant input");
+    const ComplexMatrix<Scalar> c = term.laurent[0] / term.pole;
+    g -= term.pair ? (c + c.conjugate()).eval() : c;
+  }
+  return g.real().template cast<Complex<Scalar>>();
+}
+
+/// \brief The free response from an initial condition: the static equilibrium under a constant
+/// input `amplitude` of actuator `actuator`, held for t < 0 and released at t = 0.
+///
+/// y(t) = G(0) amplitude - (step response)(t) = -sum over the poles of c amplitude e^{lambda t} /
+/// lambda: the released static shape rings in every mode; the remainder cancels (the omitted
+/// modes' part of the initial shape rings too, with the size |e_0 amplitude| at t = 0, which is
+/// the error estimate).
+/// \param expansion from pole_expansion, without a pole at s = 0
+/// \param actuator the input that held the plant, \param amplitude its value for t < 0
+/// \param times where y is wanted (time, >= 0)
+/// \throws invalid_argument as time_response, and naming "expansion" if s = 0 is a pole
+template <class Scalar>
+TimeResponse<Scalar> release_response(const PoleExpansion<Scalar>& expansion, std::size_t actuator, Scalar amplitude,
+                                      const std::vector<Scalar>& times) {
+  const ComplexMatrix<Scalar> g0 = static_gain(expansion);
+  TimeResponse<Scalar> out = time_response(expansion, step_input<Scalar>(actuator, amplitude), times);
+  for (int i = 0; i < out.outputs.rows(); ++i)
+    for (int k = 0; k < out.outputs.cols(); ++k)
+      out.outputs(i, k) = g0(i, static_cast<int>(actuator)).real() * amplitude - out.outputs(i, k);
+  out.remainder_size.setZero();
+  return out;
+}
+
 /// \brief The sensors' response to a unit step of actuator `actuator` (zero initial state).
 /// \param plant the closed loop (joint gains folded into the chain)
 /// \param actuator index into plant.actuators()
