@@ -283,6 +283,32 @@ Plant paper_plant_with_tip(const Chain& closed) {
 
 }  // namespace
 
+TEST_CASE("time response: phi_k(z) against its integral by Gauss quadrature", "[time_response]") {
+  // phi_k(z) = 1/(k-1)! int_0^1 e^{(1-x) z} x^{k-1} dx, by the composite 8-point Gauss rule on 50
+  // panels in long double (|z| h <= 1 on every panel: exact to ~1e-18 relative): checks the series, the upward
+  // recurrence and the switch between them at |z| = k + 1, for growing and decaying z alike
+  const ld nodes[4] = {0.1834346424956498049L, 0.5255324099163289858L, 0.7966664774136267396L, 0.9602898564975362317L};
+  const ld gauss[4] = {0.3626837833783619830L, 0.3137066458778872873L, 0.2223810344533744706L, 0.1012285362903762591L};
+  double worst = 0;
+  for (int k = 1; k <= 9; ++k)
+    for (double r : {1e-3, 0.9, 1.0, 2.0, 3.0, 5.0, 8.0, 9.9, 10.0, 10.1, 20.0, 50.0})
+      for (int a = 0; a <= 12; ++a) {
+        const complex z = std::polar(r, a * 3.14159265358979323846 / 12);
+        std::complex<ld> quadrature = 0;
+        for (int panel = 0; panel < 50; ++panel)
+          for (int g = 0; g < 4; ++g)
+            for (int sign : {-1, 1}) {
+              const ld x = (panel + ld(0.5) + sign * nodes[g] / 2) / 50;
+              quadrature += gauss[g] / 100 * std::exp((1 - x) * std::complex<ld>(z)) * std::pow(x, static_cast<ld>(k - 1));
+            }
+        for (int i = 2; i < k; ++i) quadrature /= static_cast<ld>(i);
+        const complex value = detail::phi<double>(k, z);
+        worst = std::max(worst, static_cast<double>(std::abs(std::complex<ld>(value) - quadrature) / std::abs(quadrature)));
+      }
+  // measured 1.4e-15 (the series loses at most a few digits just below |z| = k + 1)
+  CHECK(worst <= 8e-15);
+}
+
 TEST_CASE("time response: a single oscillator against its closed forms over 100 periods", "[time_response]") {
   check_oscillator<double>(1e-12);
   // long double: the same with 2^11 times smaller rounding
