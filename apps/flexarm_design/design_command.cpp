@@ -34,9 +34,10 @@ int run_design(const std::vector<std::string>& args) {
   if (a.help()) {
     std::cout << usage("design", "SPEC.json [options]",
                        "Runs the design loop of Book & Majette sec. 4: modal model of the dominant poles\n"
-                       "(Lambda, C from mode shapes, B by SVD fit to the exact G(s)), pole placement, gains\n"
-                       "folded into the actuated joint, true poles recomputed from det P_h(s) = 0, repeated\n"
-                       "until the true dominant poles meet the targets. Writes a JSON report; one progress\n"
+                       "(Lambda, C from mode shapes, B by SVD fit to the exact G(s)), pole placement, output\n"
+                       "gains u = -K y (folded into a joint where they feed it its own angle or rate), true\n"
+                       "poles of the exact closed loop recomputed, repeated until the true dominant poles\n"
+                       "meet the targets. Writes a JSON report (the gain matrix under output_feedback); one progress\n"
                        "line per iteration on stderr. Exit status 0 when the specification is met, 1 when\n"
                        "it is not (the report is still written), 2 for bad input.",
                        options);
@@ -50,10 +51,13 @@ int run_design(const std::vector<std::string>& args) {
   FLEXARM_CHECK(d.tolerance > 0, "--tolerance", "must be positive");
 
   DesignRun run{spec.name, d, {}};
+  const bool joint_feedback = detail::is_joint_feedback(spec.plant);
   run.result = design<double>(spec.plant, d, [&](const DesignIteration<double>& it) {
     std::ostringstream line;
-    line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back())
-         << ", kp " << it.position_gain << ", kv " << it.velocity_gain << ", error " << it.error;
+    line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back());
+    if (joint_feedback) line << ", kp " << it.position_gain << ", kv " << it.velocity_gain;
+    else line << ", |K| " << it.gains.norm();
+    line << ", error " << it.error;
     if (it.step < 1) line << ", step " << it.step;
     if (it.index > 0) line << ", fit residual " << it.fit_residual;
     note(a, line.str());

@@ -136,7 +136,7 @@ Chain
                ", relative=" + repr_double(v.relative) + ")";
       });
 
-  m.def("characteristic", &characteristic<double>, arg("chain"), arg("s"), R"doc(
+  m.def("characteristic", static_cast<CharacteristicValue<double> (*)(const Chain&, const complex&)>(&characteristic<double>), arg("chain"), arg("s"), R"doc(
 The characteristic function D(s) = det P_h(s) * prod k_eff(s) (eqs. 7-8), in the stable
 compound (Plucker-coordinate) form that keeps full precision at high frequency.
 

@@ -111,6 +111,7 @@ max_fit_residual : float
       .def_readonly("relative_error", &Iteration::relative_error,
                     "max over targets of |true pole - target| / |target| (the stopping rule's; dimensionless)")
       .def_readonly("step", &Iteration::step, "fraction of the placement's gain increment taken (step control)")
+      .def_readonly("gains", &Iteration::gains, "K added to the plant so far (actuators x sensors)")
       .def("__repr__", [](const Iteration& i) {
         return "DesignIteration(index=" + std::to_string(i.index) + ", true_poles=" +
                py::repr(py::cast(i.true_poles)).cast<std::string>() + ", error=" + repr_double(i.error) + ")";
@@ -188,7 +189,13 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_readonly("iterations", &Result::iterations, "list of DesignIteration; [0] is the starting point")
       .def_property_readonly(
           "targets", [](const Result& r) { return to_array(r.targets); }, "the targets with conjugates completed (1/time)")
-      .def_readonly("joint", &Result::joint, "element index of the controlled joint")
+      .def_readonly("joint", &Result::joint, "element index of the first actuated joint")
+      .def_readonly("joint_feedback", &Result::joint_feedback,
+                    "whether the plant is one joint torque fed back its own joint's angle and rate")
+      .def_readonly("gains", &Result::gains,
+                    "K (actuators x sensors): the output feedback u = -K y the design added to the plant")
+      .def_readonly("output_condition", &Result::output_condition, "condition number of the last modal model's C")
+      .def_readonly("closed_loop_plant", &Result::closed_loop_plant, "the Plant with the final gains closed around it")
       .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
       .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")
       .def_readonly("verdict", &Result::verdict, "DesignVerdict of the closed loop with the final gains")

@@ -3,7 +3,11 @@
 /// \brief Bindings of response/ports.hpp and response/transfer_function.hpp: sensors,
 /// actuators and the exact G(s), vectorised over an array of s with the GIL released.
 #include "bindings.hpp"
+
+#include <optional>
+
 #include "flexarm/plant/plant.hpp"
+#include "flexarm/plant/plant_characteristic.hpp"
 #include "flexarm/plant/ports.hpp"
 #include "flexarm/response/transfer_function.hpp"
 
@@ -15,7 +19,11 @@ SensorKind sensor_kind(const std::string& name) {
                                     {{"joint_angle", SensorKind::joint_angle},
                                      {"joint_rate", SensorKind::joint_rate},
                                      {"deflection", SensorKind::deflection},
-                                     {"slope", SensorKind::slope}},
+                                     {"slope", SensorKind::slope},
+                                     {"deflection_rate", SensorKind::deflection_rate},
+                                     {"slope_rate", SensorKind::slope_rate},
+                                     {"moment", SensorKind::moment},
+                                     {"shear", SensorKind::shear}},
                                     "kind", "sensor kind");
 }
 
@@ -43,9 +51,14 @@ void bind_response(py::module_& m) {
       .value("joint_rate", SensorKind::joint_rate, "s theta (rad/time)")
       .value("deflection", SensorKind::deflection, "w at a point (length); w, not the state's -w")
       .value("slope", SensorKind::slope, "the state psi = -dw/dz at a point (rad)")
+      .value("deflection_rate", SensorKind::deflection_rate, "s w at a point (length/time)")
+      .value("slope_rate", SensorKind::slope_rate, "s psi at a point (rad/time)")
+      .value("moment", SensorKind::moment, "the bending moment M at a point (force x length): a strain gauge")
+      .value("shear", SensorKind::shear, "the shear force V at a point (force)")
       .def(py::init(&sensor_kind), arg("name"),
            "SensorKind from its name.\n\nParameters\n----------\nname : str\n"
-           "    \"joint_angle\", \"joint_rate\", \"deflection\" or \"slope\".");
+           "    \"joint_angle\", \"joint_rate\", \"deflection\", \"slope\", \"deflection_rate\",\n"
+           "    \"slope_rate\", \"moment\" or \"shear\".");
   set_str(m.attr("SensorKind"), [](SensorKind k) { return std::string(to_string(k)); });
   py::implicitly_convertible<py::str, SensorKind>();
 
@@ -193,6 +206,32 @@ ValueError
       .def_property_readonly("chain", &Plant::chain, "the Chain")
       .def_property_readonly("sensors", &Plant::sensors, "list of Sensor")
       .def_property_readonly("actuators", &Plant::actuators, "list of Actuator")
+      .def("with_output_feedback", &Plant::with_output_feedback, arg("gains"), R"doc(
+The plant with the static output feedback u = -K y + v closed around it.
+
+Entries that feed a joint torque its own joint's angle or rate fold into that joint's gains;
+the others enter the exact model as the bordered block system A(s) + B K C(s). The result is a
+plant with the same ports (its inputs are now v); `transfer_function`, `find_eigenvalues`,
+`build_modal_model` on it are those of the closed loop.
+
+Parameters
+----------
+gains : numpy.ndarray
+    K, actuators x sensors, real and finite (actuator units per sensor unit).
+
+Returns
+-------
+Plant
+
+Raises
+------
+ValueError
+    If K has the wrong shape or a non-finite entry.
+)doc")
+      .def_property_readonly("output_feedback", &Plant::output_feedback,
+                             "the feedback gains that did not fold into a joint (actuators x sensors; empty if none)")
+      .def_property_readonly("has_output_feedback", &Plant::has_output_feedback,
+                             "whether output feedback acts beyond the chain's joints")
       .def("with_joint_gains", &Plant::with_joint_gains, arg("index"), arg("position_gain"), arg("velocity_gain"), R"doc(
 The same plant with the feedback gains of joint `index` replaced.
 
@@ -252,6 +291,33 @@ ValueError
         return evaluate_over(s, plant.outputs(), plant.inputs(), [&](const complex& z) { return transfer_function(plant, z); });
       },
       arg("chain"), arg("sensors"), arg("actuators"), arg("s"), transfer_function_doc);
+
+  m.def(
+      "find_eigenvalues",
+      [](const Plant& plant, std::optional<RootSearchOptions<double>> options, std::optional<int> count) {
+        RootSearchOptions<double> o = options.value_or(RootSearchOptions<double>{});
+        if (count) o.count = *count;
+        py::gil_scoped_release release;
+        return find_eigenvalues(plant, o);
+      },
+      arg("plant"), arg("options") = py::none(), py::kw_only(), arg("count") = py::none(), R"doc(
+The first N eigenvalues of a plant's closed loop by magnitude, certified by an argument-principle
+count: with output feedback beyond the joints (``Plant.with_output_feedback``) the roots of the
+bordered block determinant det(A(s) + B K C(s)), else those of the chain.
+
+Parameters
+----------
+plant : Plant
+    The plant with any feedback closed around it.
+options : RootSearchOptions, optional
+    Search options (default: N = 10).
+count : int, optional
+    N, overriding ``options.count``.
+
+Returns
+-------
+RootSet
+)doc");
 }
 
 }  // namespace flexarm::python

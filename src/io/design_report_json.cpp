@@ -63,6 +63,29 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   }
   j["iterations"] = iterations;
   j["gains"] = {{"position_gain", result.position_gain}, {"velocity_gain", result.velocity_gain}};
+  j["joint_feedback"] = result.joint_feedback;
+  if (result.closed_loop_plant) {
+    // u = -K y: rows the actuators, columns the sensors, by name (kind and element when unnamed)
+    const auto& plant = *result.closed_loop_plant;
+    nlohmann::ordered_json k;
+    auto label = [](const std::string& name, const char* kind, std::size_t element) {
+      return name.empty() ? std::string(kind) + " at element " + std::to_string(element) : name;
+    };
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array(), columns = nlohmann::ordered_json::array();
+    for (const auto& a : plant.actuators()) rows.push_back(label(a.name, to_string(a.kind), a.element));
+    for (const auto& x : plant.sensors()) columns.push_back(label(x.name, to_string(x.kind), x.element));
+    nlohmann::ordered_json matrix = nlohmann::ordered_json::array();
+    for (Eigen::Index a = 0; a < result.gains.rows(); ++a) {
+      nlohmann::ordered_json row = nlohmann::ordered_json::array();
+      for (Eigen::Index i = 0; i < result.gains.cols(); ++i) row.push_back(result.gains(a, i));
+      matrix.push_back(row);
+    }
+    k["actuators"] = rows;
+    k["sensors"] = columns;
+    k["K"] = matrix;
+    k["output_condition"] = result.output_condition;
+    j["output_feedback"] = k;
+  }
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (const auto& m : result.higher_modes) {
     nlohmann::ordered_json e;

@@ -104,15 +104,20 @@ Sensor parse_sensor(const json& j, const std::string& p) {
     s.kind = type == "joint_angle" ? SensorKind::joint_angle : SensorKind::joint_rate;
     s.element = element_index(o);
     s.name = o.string_or("name", "");
-  } else if (type == "deflection" || type == "slope") {
+  } else {
+    // the point sensors, by their names (ports.hpp's to_string)
+    static constexpr SensorKind point_kinds[] = {SensorKind::deflection,      SensorKind::slope,  SensorKind::deflection_rate,
+                                                 SensorKind::slope_rate,      SensorKind::moment, SensorKind::shear};
+    const SensorKind* kind = std::find_if(std::begin(point_kinds), std::end(point_kinds),
+                                          [&](SensorKind k) { return type == to_string(k); });
+    if (kind == std::end(point_kinds))
+      fail(child(p, "type"), "unknown sensor type \"" + printable(type) +
+                                 "\" (expected joint_angle, joint_rate, deflection, slope, deflection_rate, slope_rate, moment or shear)");
     const Object o(j, p, {"type", "element", "position", "name"});
-    s.kind = type == "deflection" ? SensorKind::deflection : SensorKind::slope;
+    s.kind = *kind;
     s.element = element_index(o);
     s.position = o.number_or("position", 0.0);
     s.name = o.string_or("name", "");
-  } else {
-    fail(child(p, "type"), "unknown sensor type \"" + printable(type) +
-                               "\" (expected joint_angle, joint_rate, deflection or slope)");
   }
   return s;
 }
@@ -313,8 +318,6 @@ J element_json(const Element& e) {
       e);
   return j;
 }
-
-bool is_joint_sensor(SensorKind k) { return k == SensorKind::joint_angle || k == SensorKind::joint_rate; }
 
 }  // namespace
 

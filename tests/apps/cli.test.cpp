@@ -282,3 +282,27 @@ TEST_CASE("command-line errors: exit 2 with one line; --help and --version exit 
     CHECK(starts_with(r.out, "usage: flexarm_design"));
   }
 }
+
+TEST_CASE("design with two motors: exit 0 and the 2 x 4 gain matrix with its row and column names", "[apps][cli]") {
+  require_binary();
+  const Run r = run("design -q " + quote((kSource / "examples/specs/two_link_two_motors.json").string()));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("specification_met") == true);
+  CHECK(j.at("joint_feedback") == false);
+  const auto& k = j.at("output_feedback");
+  CHECK(k.at("actuators") == nlohmann::json::array({"shoulder", "elbow"}));
+  CHECK(k.at("sensors") == nlohmann::json::array({"shoulder angle", "elbow angle", "shoulder rate", "elbow rate"}));
+  REQUIRE(k.at("K").size() == 2);
+  CHECK(k.at("K").at(0).size() == 4);
+  // the report's final dominant poles are the targets within the spec's tolerance (1e-6 relative)
+  const auto& last = j.at("iterations").back().at("dominant_poles");
+  REQUIRE(last.size() == 4);
+  for (const auto& p : last) {
+    const double re = p.at(0).get<double>(), im = p.at(1).get<double>();  // [re, im]
+    bool near = false;
+    for (double t : {-0.2, -0.25, -0.3, -0.35}) near = near || std::hypot(re - t, im) <= 1e-6 * std::abs(t);
+    CHECK(near);
+  }
+}

@@ -99,8 +99,9 @@ TEST_CASE("design loop reports bad requests instead of crashing", "[design][erro
   spec.model_order = 4;
   CHECK_THROWS_AS(design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec), invalid_argument);
   spec.model_order = 2;
-  std::vector<Sensor> deflection{{SensorKind::deflection, 2, 0.5, "tip"}, {SensorKind::joint_rate, 1, 0.0, "rate"}};
-  CHECK_THROWS_WITH(design(Plant(paper_arm(), deflection, paper_actuators()), spec), Catch::Contains("sensors/0"));
+  // one measurement for two model states: static output feedback cannot place both poles
+  const std::vector<Sensor> angle_only{{SensorKind::joint_angle, 1, 0.0, "angle"}};
+  CHECK_THROWS_WITH(design(Plant(paper_arm(), angle_only, paper_actuators()), spec), Catch::Contains("design/model_order"));
 }
 
 TEST_CASE("an unreachable specification is reported, and agrees with the exact solution", "[design][errors]") {

@@ -27,19 +27,23 @@
 #include "flexarm/modal/modal_model.hpp"
 #include "flexarm/modes/mode_shape.hpp"
 #include "flexarm/plant/plant.hpp"
+#include "flexarm/plant/plant_characteristic.hpp"
 #include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/search.hpp"
 
 #define FLEXARM_DETAIL_FUNCTION(prefix, name, S) prefix decltype(name<S>) name<S>;
 
-/// The chain, its characteristic function and the eigenvalue search.
+/// The chain, its characteristic function and the eigenvalue search (overloaded names, for the
+/// chain and the plant, are declared with their signatures).
 #define FLEXARM_TEMPLATES_ROOTS(prefix, S)                                      \
   prefix class BasicChain<S>;                                                   \
   prefix class BasicPlant<S>;                                                   \
   FLEXARM_DETAIL_FUNCTION(prefix, chain_transfer_matrix, S)                     \
-  FLEXARM_DETAIL_FUNCTION(prefix, characteristic, S)                            \
+  prefix CharacteristicValue<S> characteristic<S>(const BasicChain<S>&, const Complex<S>&);              \
+  prefix CharacteristicValue<S> characteristic<S>(const BasicPlant<S>&, const Complex<S>&);              \
   FLEXARM_DETAIL_FUNCTION(prefix, plain_determinant, S)                         \
-  FLEXARM_DETAIL_FUNCTION(prefix, find_eigenvalues, S)
+  prefix RootSet<S> find_eigenvalues<S>(const BasicChain<S>&, const RootSearchOptions<S>&);              \
+  prefix RootSet<S> find_eigenvalues<S>(const BasicPlant<S>&, const RootSearchOptions<S>&);
 
 /// The exact responses: G(s), mode shapes and the sensors' mode readings.
 #define FLEXARM_TEMPLATES_RESPONSE(prefix, S)                                   \

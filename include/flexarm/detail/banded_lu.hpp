@@ -84,6 +84,35 @@ class BandedLU {
   /// Row interchanged with row j at step j (j <= pivot(j) <= j + kl).
   int pivot(int j) const { return pivot_[static_cast<std::size_t>(j)]; }
 
+  /// det A as mantissa x exp(log_scale): the product of U's diagonal and the sign of the row
+  /// interchanges. The running product is rescaled by a power of two whenever its size leaves
+  /// [2^-512, 2^512] (exact: no rounding is added), so no pivot's log is taken; a zero pivot gives
+  /// an exact zero.
+  ScaledComplex<Scalar> determinant() const {
+    using std::abs;
+    using std::frexp;
+    using std::ldexp;
+    using std::log;
+    const int kv = lu_.kl_ + lu_.ku_;
+    C product_so_far(1);
+    long exponent = 0;  // of 2
+    bool odd = false;
+    for (int j = 0; j < lu_.n_; ++j) {
+      odd ^= pivot_[static_cast<std::size_t>(j)] != j;
+      product_so_far = product(product_so_far, lu_.storage_(kv, j));
+      const Scalar size = abs(product_so_far.real()) + abs(product_so_far.imag());
+      if (size == Scalar(0) || !std::isfinite(size)) return {size == Scalar(0) ? C(0) : product_so_far, Scalar(0)};
+      if (size > kRescaleAbove || size < Scalar(1) / kRescaleAbove) {
+        int e = 0;
+        frexp(size, &e);
+        product_so_far = C(ldexp(product_so_far.real(), -e), ldexp(product_so_far.imag(), -e));
+        exponent += e;
+      }
+    }
+    if (odd) product_so_far = -product_so_far;
+    return {product_so_far, Scalar(exponent) * log(Scalar(2))};
+  }
+
   /// Overwrites B (n x m, any m) with A^-1 B.
   template <class Derived>
   void solve_in_place(Eigen::MatrixBase<Derived>& b) const {
@@ -193,6 +222,10 @@ class BandedLU {
       }
     }
   }
+
+  // 2^512: a product of pivots this large times one more pivot (|u| < 2^512 for any matrix this
+  // library builds) stays finite in double and long double
+  static constexpr Scalar kRescaleAbove = Scalar(1.3407807929942596e154L);
 
   BandMatrix<Scalar> lu_;
   std::vector<int> pivot_;

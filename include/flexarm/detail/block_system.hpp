@@ -18,6 +18,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "flexarm/chain/chain.hpp"
@@ -225,6 +226,21 @@ class BlockSystem {
   /// w; the point must be one of the `loads` the system was built with.
   Vector point_force_input(std::size_t element, Scalar position) const { return input_at(Piece::load, element, position); }
 
+  /// Adds `value` to A(s)(row, column) (public layout): the entries of a feedback closed around
+  /// the chain, u = -K y with y = C x read at the measurement points and u entering as loads
+  /// (plant/plant.hpp), which make A(s) + B K C(s). Entries far from the diagonal widen the band.
+  void add_coupling(int row, int column, const C& value) { couplings_.push_back({row, column, value}); }
+
+  /// The row of the equation a unit torque across joint `element` enters (k_eff theta - M = tau),
+  /// and the row (V_right = V_left - F) and sign of a unit force at a load point: the single
+  /// nonzero of joint_torque_input and point_force_input.
+  std::pair<int, C> input_entry(typename Piece::Kind kind, std::size_t element, Scalar position) const {
+    const Vector b = input_at(kind, element, position);
+    for (int row = 0; row < size_; ++row)
+      if (b(row) != C(0)) return {row, b(row)};
+    return {-1, C(0)};
+  }
+
   /// Index of the node at (element, position): the last node there (after any point load).
   int node_at(std::size_t element, Scalar position) const {
     int found = -1;
@@ -314,7 +330,13 @@ class BlockSystem {
     }
     const int last = 4 * static_cast<int>(pieces_.size());
     for (int c : constrained_states(chain_->right())) f(row++, last + c, C(1));
+    for (const auto& e : couplings_) f(e.row, e.column, e.value);
   }
+
+  struct Coupling {
+    int row, column;
+    C value;
+  };
 
   const BasicChain<Scalar>* chain_;
   C s_;
@@ -322,6 +344,7 @@ class BlockSystem {
   std::vector<Node> nodes_;
   std::vector<int> load_piece_;
   std::vector<int> chain_column_;  // public unknown -> column of banded()
+  std::vector<Coupling> couplings_;  // add_coupling's entries, after the chain's own
   int joint_count_ = 0;
   int size_ = 0;
 };

@@ -14,6 +14,7 @@
 #include "flexarm/modal/fit_options.hpp"
 #include "flexarm/modes/mode_shape.hpp"
 #include "flexarm/plant/plant.hpp"
+#include "flexarm/plant/plant_characteristic.hpp"
 #include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/argument_principle.hpp"
 #include "flexarm/roots/root_order.hpp"
@@ -130,9 +131,9 @@ int leading_zeros(const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1>& eigen
 /// Roots of D(s) at s = 0 with multiplicity: the argument principle in the disc the search
 /// counts them in (Tolerances::zero_disc of omega1, far inside the nearest elastic root).
 template <class Scalar>
-int zero_multiplicity(const BasicChain<Scalar>& chain) {
-  const auto d = [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).value; };
-  const Scalar omega1 = mode_count_frequency(beta_growth(chain), Scalar(0.5));
+int zero_multiplicity(const BasicPlant<Scalar>& plant) {
+  const auto d = [&plant](const Complex<Scalar>& s) { return characteristic(plant, s).value; };
+  const Scalar omega1 = mode_count_frequency(beta_growth(plant.chain()), Scalar(0.5));
   const auto count = count_roots_in_disc<Scalar>(d, Complex<Scalar>(0), omega1 * Tolerances<Scalar>::zero_disc(), true);
   FLEXARM_CHECK(count.status == Status::converged, "eigenvalues", "the roots at s = 0 could not be counted (a root on the counting circle)");
   return count.count;
@@ -144,7 +145,7 @@ int zero_multiplicity(const BasicChain<Scalar>& chain) {
 /// damper: the angle settles, simple poles; rates read 0).
 template <class Scalar>
 void rigid_body_states(const BasicPlant<Scalar>& plant, int zeros, ModalModel<Scalar>& model) {
-  const int multiplicity = zero_multiplicity(plant.chain());
+  const int multiplicity = zero_multiplicity(plant);
   const auto at_zero = mode_readings(plant, Complex<Scalar>(0));
   const int shapes = static_cast<int>(at_zero.outputs.cols());
   FLEXARM_CHECK(zeros == multiplicity, "eigenvalues",
@@ -203,7 +204,8 @@ std::vector<Complex<Scalar>> fit_sample_points(const Eigen::Matrix<Complex<Scala
 ///
 /// C from the normalised mode shapes at the sensors (eq. 4), B from the least-squares solution
 /// of eq. (9) by SVD, with G(s) computed exactly at sample points around each eigenvalue.
-/// \param plant the chain with its p sensors and m actuators
+/// \param plant the chain with its p sensors and m actuators, and any output feedback closed
+///   around it (then the model is the closed loop's, from the new inputs v to y)
 /// \param eigenvalues the n modelled eigenvalues (1/time), conjugates included
 /// \param fit where G is sampled (FitOptions)
 /// \return Lambda, B (n x m), C (p x n), the fit residual and the sample points used

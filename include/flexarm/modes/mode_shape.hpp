@@ -168,15 +168,27 @@ Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> null_space(const 
       a.col(j) *= column_scale(j);
     }
   }
-  Eigen::JacobiSVD<Matrix> svd(a, Eigen::ComputeFullV);
-  const auto& sv = svd.singularValues();
+  // at a real s the matrix of a real chain is real: a real SVD gives a real basis of a repeated
+  // mode's null space (a complex one would mix real motions with arbitrary phases, and a modal
+  // model built on it would not be conjugate-symmetric, so its gains would not be real)
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sv;
+  Matrix v_all;
+  if (sys.s().imag() == Scalar(0) && a.imag().isZero(Scalar(0))) {
+    Eigen::JacobiSVD<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> svd(a.real(), Eigen::ComputeFullV);
+    sv = svd.singularValues();
+    v_all = svd.matrixV().template cast<Complex<Scalar>>();
+  } else {
+    Eigen::JacobiSVD<Matrix> svd(a, Eigen::ComputeFullV);
+    sv = svd.singularValues();
+    v_all = svd.matrixV();
+  }
   int q = 1;
   while (q < n && sv(n - 1 - q) <= kNullityTolerance<Scalar> * sv(0)) ++q;
   Matrix x(n, q);
   residuals.assign(static_cast<std::size_t>(q), Scalar(0));
   const Scalar norm = sys.frobenius_norm();
   for (int j = 0; j < q; ++j) {
-    Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> v = column_scale.asDiagonal() * svd.matrixV().col(n - 1 - j);
+    Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, 1> v = column_scale.asDiagonal() * v_all.col(n - 1 - j);
     normalize_mode(sys, v);
     residuals[static_cast<std::size_t>(j)] = sys.multiply(v).norm() / (norm * v.norm());
     x.col(j) = v;

@@ -8,6 +8,7 @@
 /// block system and its factorisation) is data, built per call from the plant.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,7 +49,7 @@ class BasicPlant {
     for (std::size_t k = 0; k < actuators_.size(); ++k)
       validate(actuators_[k], chain_, prefix + "actuators/" + std::to_string(k));
     for (const auto& x : sensors_)
-      if (x.kind == SensorKind::deflection || x.kind == SensorKind::slope) points_.push_back({x.element, x.position});
+      if (!is_joint_sensor(x.kind)) points_.push_back({x.element, x.position});
     for (const auto& a : actuators_)
       if (a.kind == ActuatorKind::point_force) loads_.push_back({a.element, a.position});
   }
@@ -69,6 +70,51 @@ class BasicPlant {
     return p;
   }
 
+  /// m x p real gains K.
+  using GainMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  /// \brief The plant with the static output feedback u = -K y + v closed around it.
+  ///
+  /// The result is again a plant with the same ports: its inputs are now v, and its transfer
+  /// function, mode shapes and eigenvalues are those of the closed loop. Entries that feed a joint
+  /// torque its own joint's angle or rate fold into that joint's position and velocity gains (the
+  /// chain's fast characteristic keeps working, as with with_joint_gains); every other entry is
+  /// kept as output_feedback() and enters the exact model as the bordered block system
+  /// A(s) + B K C(s) (plant/plant_characteristic.hpp). Adding to a plant that already has
+  /// feedback adds the gains.
+  /// \param gains K, inputs() x outputs(), finite (units of actuator k per unit of sensor i)
+  /// \throws invalid_argument if K has the wrong shape or a non-finite entry
+  BasicPlant with_output_feedback(const GainMatrix& gains) const {
+    FLEXARM_CHECK(gains.rows() == inputs() && gains.cols() == outputs(), "gains",
+                  "K must be actuators x sensors (" << inputs() << " x " << outputs() << "), got " << gains.rows() << " x "
+                                                    << gains.cols());
+    BasicPlant p = *this;
+    if (p.feedback_.size() == 0) p.feedback_ = GainMatrix::Zero(inputs(), outputs());
+    for (int a = 0; a < inputs(); ++a)
+      for (int i = 0; i < outputs(); ++i) {
+        const Scalar k = gains(a, i);
+        FLEXARM_CHECK(detail::is_finite(k), "gains", "K(" << a << ", " << i << ") is not finite");
+        if (k == Scalar(0)) continue;
+        const auto& act = actuators_[static_cast<std::size_t>(a)];
+        const auto& sen = sensors_[static_cast<std::size_t>(i)];
+        if (act.kind == ActuatorKind::joint_torque && is_joint_sensor(sen.kind) && sen.element == act.element) {
+          const auto& j = p.chain_.joint(act.element);
+          p.chain_ = sen.kind == SensorKind::joint_angle ? p.chain_.with_joint_gains(act.element, j.position_gain + k, j.velocity_gain)
+                                                         : p.chain_.with_joint_gains(act.element, j.position_gain, j.velocity_gain + k);
+        } else {
+          p.feedback_(a, i) += k;
+        }
+      }
+    if (p.feedback_.isZero(Scalar(0))) p.feedback_.resize(0, 0);
+    return p;
+  }
+
+  /// The gains of with_output_feedback that do not fold into a joint (inputs() x outputs()), or
+  /// an empty matrix when there are none.
+  const GainMatrix& output_feedback() const { return feedback_; }
+  /// Whether some output feedback acts beyond the chain's joints (output_feedback() is not empty).
+  bool has_output_feedback() const { return feedback_.size() > 0; }
+
   /// The points of the chain where deflection and slope sensors read the state.
   const std::vector<detail::ChainPoint<Scalar>>& measurement_points() const { return points_; }
   /// The points where point forces act.
@@ -79,18 +125,12 @@ class BasicPlant {
   std::vector<sensor_type> sensors_;
   std::vector<actuator_type> actuators_;
   std::vector<detail::ChainPoint<Scalar>> points_, loads_;
+  GainMatrix feedback_;  // m x p, or empty
 };
 
 using Plant = BasicPlant<double>;
 
 namespace detail {
-
-/// The block system of the plant's chain at s, cut at every measurement point and load.
-template <class Scalar>
-BlockSystem<Scalar> block_system(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, bool with_loads = true) {
-  return BlockSystem<Scalar>(plant.chain(), s, plant.measurement_points(),
-                             with_loads ? plant.load_points() : std::vector<ChainPoint<Scalar>>{});
-}
 
 /// The right-hand side of a unit input of actuator `a`.
 template <class Scalar>
@@ -99,17 +139,53 @@ typename BlockSystem<Scalar>::Vector input(const BlockSystem<Scalar>& sys, const
                                               : sys.point_force_input(a.element, a.position);
 }
 
+/// Sensor `sensor` reads coefficient x x(unknown) of a solution x: (unknown, coefficient).
+template <class Scalar>
+std::pair<int, Complex<Scalar>> output_entry(const BlockSystem<Scalar>& sys, const BasicSensor<Scalar>& sensor) {
+  using C = Complex<Scalar>;
+  const auto at = [&](int component) { return 4 * sys.node_at(sensor.element, sensor.position) + component; };
+  switch (sensor.kind) {
+    case SensorKind::joint_angle: return {sys.joint_unknown(sensor.element), C(1)};
+    case SensorKind::joint_rate: return {sys.joint_unknown(sensor.element), sys.s()};
+    case SensorKind::deflection: return {at(kMinusW), C(-1)};  // w = -(-w)
+    case SensorKind::slope: return {at(kPsi), C(1)};
+    case SensorKind::deflection_rate: return {at(kMinusW), -sys.s()};
+    case SensorKind::slope_rate: return {at(kPsi), sys.s()};
+    case SensorKind::moment: return {at(kMoment), C(1)};
+    case SensorKind::shear: return {at(kShear), C(1)};
+  }
+  return {0, C(0)};
+}
+
 /// The reading of sensor `sensor` in a solution x of the block system.
 template <class Scalar>
 Complex<Scalar> output(const BlockSystem<Scalar>& sys, const BasicSensor<Scalar>& sensor,
                        const typename BlockSystem<Scalar>::Vector& x) {
-  switch (sensor.kind) {
-    case SensorKind::joint_angle: return sys.joint_angle(sensor.element, x);
-    case SensorKind::joint_rate: return sys.s() * sys.joint_angle(sensor.element, x);
-    case SensorKind::deflection: return -sys.state_at(sensor.element, sensor.position, kMinusW, x);  // w = -(-w)
-    case SensorKind::slope: return sys.state_at(sensor.element, sensor.position, kPsi, x);
+  const auto [unknown, coefficient] = output_entry(sys, sensor);
+  return coefficient * x(unknown);
+}
+
+/// The block system of the plant's chain at s, cut at every measurement point and load. With
+/// output feedback (BasicPlant::with_output_feedback) the loads are always there and A(s)
+/// carries B K C(s): the equations of u = -K y.
+template <class Scalar>
+BlockSystem<Scalar> block_system(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, bool with_loads = true) {
+  BlockSystem<Scalar> sys(plant.chain(), s, plant.measurement_points(),
+                          with_loads || plant.has_output_feedback() ? plant.load_points() : std::vector<ChainPoint<Scalar>>{});
+  if (!plant.has_output_feedback()) return sys;
+  using Piece = typename BlockSystem<Scalar>::Piece;
+  const auto& k = plant.output_feedback();
+  for (int a = 0; a < plant.inputs(); ++a) {
+    const auto& act = plant.actuators()[static_cast<std::size_t>(a)];
+    const auto [row, b] = sys.input_entry(act.kind == ActuatorKind::joint_torque ? Piece::joint : Piece::load, act.element,
+                                          act.position);
+    for (int i = 0; i < plant.outputs(); ++i) {
+      if (k(a, i) == Scalar(0)) continue;
+      const auto [column, c] = output_entry(sys, plant.sensors()[static_cast<std::size_t>(i)]);
+      sys.add_coupling(row, column, b * k(a, i) * c);  // A x - B u = 0 with u = -K C x
+    }
   }
-  return Complex<Scalar>(0);
+  return sys;
 }
 
 }  // namespace detail

@@ -15,8 +15,19 @@ enum class SensorKind {
   joint_angle,  ///< theta = psi_right - psi_left of a rotary joint (radians)
   joint_rate,   ///< s theta (radians / time)
   deflection,   ///< w at a point (length); note w, not the state's -w
-  slope         ///< the state psi = -dw/dz at a point (radians)
+  slope,        ///< the state psi = -dw/dz at a point (radians)
+  deflection_rate,  ///< s w at a point (length / time)
+  slope_rate,       ///< s psi at a point (radians / time)
+  moment,       ///< the bending moment M of the state at a point (force x length): a strain gauge
+  shear         ///< the shear force V of the state at a point (force)
 };
+
+/// Whether the sensor reads a joint (angle or rate) rather than a point of the chain.
+inline bool is_joint_sensor(SensorKind k) { return k == SensorKind::joint_angle || k == SensorKind::joint_rate; }
+/// Whether the sensor reads s times a displacement.
+inline bool is_rate_sensor(SensorKind k) {
+  return k == SensorKind::joint_rate || k == SensorKind::deflection_rate || k == SensorKind::slope_rate;
+}
 
 enum class ActuatorKind {
   joint_torque,  ///< torque across an actuated rotary joint, positive in the sense of theta
@@ -50,6 +61,10 @@ inline const char* to_string(SensorKind k) {
     case SensorKind::joint_rate: return "joint_rate";
     case SensorKind::deflection: return "deflection";
     case SensorKind::slope: return "slope";
+    case SensorKind::deflection_rate: return "deflection_rate";
+    case SensorKind::slope_rate: return "slope_rate";
+    case SensorKind::moment: return "moment";
+    case SensorKind::shear: return "shear";
   }
   return "unknown";
 }
@@ -75,7 +90,7 @@ void check_point(const BasicChain<Scalar>& chain, std::size_t element, Scalar po
 /// Throws invalid_argument naming `field` if the sensor does not fit the chain.
 template <class Scalar>
 void validate(const BasicSensor<Scalar>& s, const BasicChain<Scalar>& chain, const std::string& field) {
-  if (s.kind == SensorKind::joint_angle || s.kind == SensorKind::joint_rate) {
+  if (is_joint_sensor(s.kind)) {
     chain.joint(s.element, field + "/element");
     FLEXARM_CHECK(s.position == Scalar(0), field + "/position", "a joint sensor has no position");
   } else {

@@ -44,6 +44,7 @@
 
 #include "flexarm/errors.hpp"
 #include "flexarm/plant/plant.hpp"
+#include "flexarm/plant/plant_characteristic.hpp"
 #include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/search.hpp"
 
@@ -273,7 +274,7 @@ class ExpansionBuilder {
   void find_roots() {
     RootSearchOptions<Scalar> search = options_.search;
     search.count = options_.count;
-    out_.roots = find_eigenvalues(plant_.chain(), search);
+    out_.roots = find_eigenvalues(plant_, search);  // the closed loop with any output feedback
     out_.certified = out_.roots.certified;
     out_.poles_used = static_cast<int>(out_.roots.roots.size());
   }

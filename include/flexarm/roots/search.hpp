@@ -151,14 +151,16 @@ ScaledComplex<Scalar> deflate(ScaledComplex<Scalar> v, const Complex<Scalar>& s,
 }
 
 /// The search's state and its named steps; find_eigenvalues_of runs it.
-template <class Scalar, class F>
+/// F gives the characteristic function's value, R its dimensionless residual (CharacteristicValue::relative).
+template <class Scalar, class F, class R>
 class EigenvalueSearch {
  public:
   using C = Complex<Scalar>;
   using Tol = Tolerances<Scalar>;
 
-  EigenvalueSearch(const BasicChain<Scalar>& chain, F& characteristic_function, const RootSearchOptions<Scalar>& options)
-      : chain_(chain), f_(characteristic_function), options_(options), g_(beta_growth(chain)) {
+  EigenvalueSearch(const BasicChain<Scalar>& chain, F& characteristic_function, R& residual,
+                   const RootSearchOptions<Scalar>& options)
+      : chain_(chain), f_(characteristic_function), residual_(residual), options_(options), g_(beta_growth(chain)) {
     FLEXARM_CHECK(options.count >= 1, "count", "must be at least 1");
     omega1_ = omega_at(Scalar(0.5));
     // seeds are spaced from omega1 (zero or inf would never end the real-axis sweep); validated
@@ -207,8 +209,8 @@ class EigenvalueSearch {
 
   /// Roots at the origin: an exact zero of D(0), multiplicity from a count in a tiny disc.
   void deflate_origin() {
-    const auto d0 = characteristic(chain_, C(0));
-    if (d0.value.mantissa == C(0) || d0.relative < Tol::zero_value() || f_(C(0)).mantissa == C(0)) {
+    // an exact zero of the value has residual 0 as well
+    if (residual_(C(0)) < Tol::zero_value() || f_(C(0)).mantissa == C(0)) {
       const auto c = count_roots_in_disc<Scalar>([this](const C& s) { return raw(s); }, C(0), omega1_ * Tol::zero_disc(),
                                                  true);
       zero_multiplicity_ = c.status == Status::converged ? c.count : 0;
@@ -415,7 +417,7 @@ class EigenvalueSearch {
   }
 
   Root<Scalar> with_residual(Root<Scalar> r) const {
-    r.residual = characteristic(chain_, r.value).relative;
+    r.residual = residual_(r.value);
     return r;
   }
 
@@ -434,6 +436,7 @@ class EigenvalueSearch {
 
   const BasicChain<Scalar>& chain_;
   F& f_;
+  R& residual_;
   const RootSearchOptions<Scalar>& options_;
   const Scalar g_;
   Scalar omega1_ = 0;
@@ -461,7 +464,27 @@ class EigenvalueSearch {
 template <class Scalar, class F>
 RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& characteristic_function,
                                     const RootSearchOptions<Scalar>& options = {}) {
-  return detail::EigenvalueSearch<Scalar, std::remove_reference_t<F>>(chain, characteristic_function, options).run();
+  auto residual = [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).relative; };
+  return detail::EigenvalueSearch<Scalar, std::remove_reference_t<F>, decltype(residual)>(chain, characteristic_function, residual,
+                                                                                          options)
+      .run();
+}
+
+/// \brief The same search on a characteristic function that is not the chain's own (a closed
+/// loop around it: plant/plant_characteristic.hpp), with its own residual.
+/// \param chain the arm under the function (its beams set the frequency scale of the seeds)
+/// \param characteristic_function f: Complex<Scalar> (1/time) -> ScaledComplex<Scalar>, entire,
+///   zero exactly at the eigenvalues
+/// \param residual r: Complex<Scalar> -> Scalar, the dimensionless residual of f at a point
+///   (0 at an exact zero), reported with each root and used to recognise a root at s = 0
+/// \param options count N and the search's options
+/// \return as find_eigenvalues
+template <class Scalar, class F, class R>
+RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& characteristic_function, R&& residual,
+                                    const RootSearchOptions<Scalar>& options) {
+  return detail::EigenvalueSearch<Scalar, std::remove_reference_t<F>, std::remove_reference_t<R>>(chain, characteristic_function,
+                                                                                                  residual, options)
+      .run();
 }
 
 /// \brief The first N eigenvalues (roots of det P_h(s), eq. 8) of a chain by magnitude,
