@@ -347,6 +347,40 @@ int main(int argc, char** argv) {
     }
   }
 
+  // ---- several inputs (issue 12): the shipped two-motor arm, whose gains cross the joints, so
+  // every root search of its design runs on the bordered block determinant; one evaluation of
+  // that determinant against the chain's compound characteristic at the same s
+  {
+    const std::string path = std::string(FLEXARM_EXAMPLES_DIR) + "/specs/two_link_two_motors.json";
+    try {
+      const ArmSpec spec = load_spec(path);
+      Settings design_settings = settings;
+      design_settings.samples = std::max(3, settings.samples / 3);
+      DesignResult<double> result;
+      const double design_ms = 1e3 * median_seconds(design_settings, [&] {
+        result = design(spec.plant, *spec.design);
+        do_not_optimize(result);
+      });
+      add("design_two_link", design_ms, "ms");
+      add("design_two_link_iterations", static_cast<double>(result.iterations.size() - 1), "iterations");
+      const Plant closed = spec.plant.with_output_feedback(result.gains);
+      const complex s0(-0.3, 2.0);
+      const double bordered_us = 1e6 * median_seconds(settings, [&] {
+        const auto v = detail::closed_loop_determinant(closed, s0);
+        do_not_optimize(v);
+      });
+      const double compound_us = 1e6 * median_seconds(settings, [&] {
+        const auto v = characteristic(closed.chain(), s0);
+        do_not_optimize(v);
+      });
+      add("characteristic_bordered_two_link", bordered_us, "us");
+      add("characteristic_compound_two_link", compound_us, "us");
+      add("characteristic_bordered_to_compound_ratio", bordered_us / compound_us, "x");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "flexarm_bench: design_two_link skipped: %s\n", e.what());
+    }
+  }
+
   // ---- pole placement (issue 11): 40 modal states (20 cantilever pairs moved to damping 0.1)
   // with one input (closed form, certified without an eigen-solve) and two (KNV), the paper's
   // 2-state case, and Ackermann's formula on the 40 states; each with the achieved error by an
