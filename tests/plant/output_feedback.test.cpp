@@ -36,7 +36,7 @@ TEST_CASE("without feedback the block determinant is the chain's characteristic 
   // det A(s) = sign D(s) with the sign set by the boundary conditions. The mesh grows with |s|
   // (17 to 113 unknowns here): the identity must hold across meshes, or the argument principle
   // would see a jump. Tolerance: 200 eps relative, the rounding of the two computations (measured
-  // up to 3.3e-15 = 15 eps at |s| = 1500, where the band LU runs over 113 unknowns).
+  // up to 5.7e-15 = 25 eps, on the pinned arm at s = 400i, 113 unknowns).
   const Plant paper(testing::paper_arm(), testing::paper_sensors(), testing::paper_actuators());
   const Plant pinned(pinned_arm(), {{SensorKind::deflection, 2, 0.3, "w"}}, {{ActuatorKind::point_force, 0, 0.4, "f"}});
   for (const auto& [plant, sign] : {std::pair<const Plant*, double>{&paper, 1.0}, {&pinned, -1.0}}) {
