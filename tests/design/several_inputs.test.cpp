@@ -77,3 +77,36 @@ TEST_CASE("fewer measurements than model states is refused, naming the field", "
   spec.targets = {{-0.2, 0.0}, {-0.25, 0.0}, {-0.3, 0.0}, {-0.35, 0.0}};
   CHECK_THROWS_WITH(design(plant, spec), Catch::Contains("design/model_order") && Catch::Contains("observer"));
 }
+
+TEST_CASE("tip-deflection feedback: the targets are met, the spillover instability is reported, not hidden",
+          "[design][several_inputs]") {
+  // A motor at the base of one link, its tip deflection and tip rate measured (non-collocated):
+  // the loop puts the rigid-body pair at the targets, but the feedback destabilises the elastic
+  // modes (the classic limit of non-collocated control of a flexible link). The verdict must say
+  // so. Independent check of the instability: the unstable root it names is a zero of
+  // det(I + K G(s)) = 1 + K G(s) with G the open loop's exact transfer function (same bound as
+  // above: the root is accurate to ~1e-12, G to ~1e-14).
+  const Chain link({RotaryJoint{0.0, 0.0, 0.0, 0.0, true}, Beam{1.0, 1.0, 1.0}, PointMass{0.2, 0.01}}, Boundary::clamped,
+                   Boundary::free);
+  const Plant plant(link, {{SensorKind::deflection, 1, 1.0, "tip"}, {SensorKind::deflection_rate, 1, 1.0, "tip rate"}},
+                    {{ActuatorKind::joint_torque, 0, 0.0, "motor"}});
+  DesignSpec spec;
+  spec.targets = {{-1.0, 1.0}};
+  const auto result = design(plant, spec);
+  INFO(result.message);
+  CHECK(result.status == Status::converged);
+  CHECK(result.verdict.targets_met);
+  CHECK_FALSE(result.verdict.stable);
+  CHECK_FALSE(result.specification_met);
+  bool checked = false;
+  for (const auto& mode : result.verdict.modes) {
+    if (!mode.unstable || !(mode.eigenvalue.real() > 0)) continue;
+    const ComplexMatrix<double> g = transfer_function(plant, mode.eigenvalue);
+    const complex loop = 1.0 + (result.gains.cast<complex>() * g)(0, 0);
+    const double scale = 1.0 + result.gains.norm() * g.norm();
+    INFO("unstable root " << mode.eigenvalue << ": |1 + K G| = " << std::abs(loop) << ", scale " << scale);
+    CHECK(std::abs(loop) <= 1e-8 * scale);
+    checked = true;
+  }
+  CHECK(checked);
+}

@@ -282,7 +282,14 @@ struct ModeReadings {
 
 namespace detail {
 /// The displacement a sensor kind differentiates (itself for a displacement kind).
-inline SensorKind displacement_kind(SensorKind kind) { return kind == SensorKind::joint_rate ? SensorKind::joint_angle : kind; }
+inline SensorKind displacement_kind(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::joint_rate: return SensorKind::joint_angle;
+    case SensorKind::deflection_rate: return SensorKind::deflection;
+    case SensorKind::slope_rate: return SensorKind::slope;
+    default: return kind;
+  }
+}
 }  // namespace detail
 
 /// \brief The readings of the plant's sensors and the participation of its actuators in every
