@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -97,12 +99,57 @@ bool is_real_matrix(const Eigen::MatrixBase<Derived>& a) {
   return true;
 }
 
+/// The bits of x[0..len) or-ed together, the sign bits left out (so that -0 counts as 0; 0:
+/// every entry is +-0), and whether any entry has all exponent bits set (inf or NaN): integer
+/// loops that the compiler vectorises, for the O(n^2) checks of a diagonal A.
+inline std::uint64_t or_magnitude_bits(const double* __restrict x, Eigen::Index len) {
+  std::uint64_t bits = 0;
+  for (Eigen::Index i = 0; i < len; ++i) {
+    std::uint64_t v;
+    std::memcpy(&v, x + i, sizeof v);
+    bits |= v & 0x7fffffffffffffffULL;
+  }
+  return bits;
+}
+inline bool any_not_finite(const double* __restrict x, Eigen::Index len) {
+  std::uint64_t top = 0;
+  for (Eigen::Index i = 0; i < len; ++i) {
+    std::uint64_t v;
+    std::memcpy(&v, x + i, sizeof v);
+    top |= (v & 0x7ff0000000000000ULL) + 0x0010000000000000ULL;  // carries into bit 63 iff the exponent is all ones
+  }
+  return (top >> 63) != 0;
+}
+
 template <class Scalar>
 bool is_diagonal_matrix(const PlacementMatrix<Scalar>& a) {
-  for (Eigen::Index j = 0; j < a.cols(); ++j)
-    for (Eigen::Index i = 0; i < a.rows(); ++i)
-      if (i != j && a(i, j) != Complex<Scalar>(0)) return false;
-  return true;
+  if constexpr (std::is_same<Scalar, double>::value && std::numeric_limits<double>::is_iec559) {
+    // column j's entries as doubles: 2 j n ... 2 (j + 1) n, the diagonal's at 2 (j n + j)
+    const double* x = reinterpret_cast<const double*>(a.data());
+    const Eigen::Index n = a.rows();
+    if (a.cols() != n) return false;
+    std::uint64_t bits = 0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      bits |= or_magnitude_bits(x + 2 * j * n, 2 * j);
+      bits |= or_magnitude_bits(x + 2 * (j * n + j + 1), 2 * (n - j - 1));
+    }
+    return bits == 0;
+  } else {
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      for (Eigen::Index i = 0; i < a.rows(); ++i)
+        if (i != j && a(i, j) != Complex<Scalar>(0)) return false;
+    return true;
+  }
+}
+
+/// a.allFinite(), by the exponent bits for double (an O(n^2) check of every placement's A)
+template <class Scalar>
+bool all_finite(const PlacementMatrix<Scalar>& a) {
+  if constexpr (std::is_same<Scalar, double>::value && std::numeric_limits<double>::is_iec559) {
+    return !any_not_finite(reinterpret_cast<const double*>(a.data()), 2 * a.size());
+  } else {
+    return a.allFinite();
+  }
 }
 
 /// 1/z without the overflow-guarded library division (the arguments here are differences of
@@ -143,6 +190,145 @@ struct ScaledProduct {
     return {ldexp(q.real(), exponent - other.exponent), ldexp(q.imag(), exponent - other.exponent)};
   }
 };
+
+/// One factor of every product of `paired_products` (rows begin..end-1): numerator_i *= a_i - u,
+/// denominator_i *= a_i - v, with the complex product's formula.
+template <class Scalar>
+void paired_products_step(int begin, int end, const Scalar* __restrict ar, const Scalar* __restrict ai, Scalar vr,
+                          Scalar vi, Scalar ur, Scalar ui, Scalar* __restrict nr, Scalar* __restrict ni,
+                          Scalar* __restrict dr, Scalar* __restrict di) {
+  for (int i = begin; i < end; ++i) {
+    const Scalar zr = ar[i] - ur, zi = ai[i] - ui;
+    const Scalar mr = nr[i] * zr - ni[i] * zi, mi = nr[i] * zi + ni[i] * zr;
+    nr[i] = mr;
+    ni[i] = mi;
+    const Scalar gr = ar[i] - vr, gi = ai[i] - vi;
+    const Scalar er = dr[i] * gr - di[i] * gi, ei = dr[i] * gi + di[i] * gr;
+    dr[i] = er;
+    di[i] = ei;
+  }
+}
+
+/// The n ratios q_i = prod_k (a_i - u_k) / prod_{k != i} (a_i - a_k), the numerator's factors
+/// taken in the order k = i, then k != i ascending, each product a ScaledProduct: the closed-form
+/// modal gains (a = l, u = the poles paired to the modes) and the Weierstrass corrections (a =
+/// the poles, u = the modes paired to the poles). Returns false when a denominator factor is 0
+/// (a_i = a_k).
+///
+/// The products of all i are formed together (k outer, i inner: independent chains that the
+/// processor overlaps and the compiler vectorises, instead of one dependent chain per i) and
+/// renormalised every 8 factors instead of after each one. Scaling by powers of two is exact and
+/// the division of `ScaledProduct::over` commutes with it, so each q_i is bit-identical to the
+/// one-at-a-time products as long as no product leaves the normal range; that is guaranteed when
+/// every factor's size (|Re| + |Im|) is at most 2^80 (then 8 factors cannot overflow from below
+/// 1e100) and checked afterwards for underflow (a product that fell below 2^-1022 within a block
+/// cannot climb back above 2^-462 by its end). Otherwise, and when a product is 0, the products
+/// are formed one factor at a time as before.
+template <class Scalar>
+bool paired_products(const std::vector<Complex<Scalar>>& a, const std::vector<Complex<Scalar>>& u,
+                     std::vector<Complex<Scalar>>& q) {
+  using std::abs;
+  using std::frexp;
+  using std::ldexp;
+  using C = Complex<Scalar>;
+  const int n = static_cast<int>(a.size());
+  q.resize(static_cast<std::size_t>(n));
+  const auto one_at_a_time = [&]() {
+    for (int i = 0; i < n; ++i) {
+      const C ai = a[static_cast<std::size_t>(i)];
+      ScaledProduct<Scalar> numerator, denominator;
+      numerator.multiply(ai - u[static_cast<std::size_t>(i)]);
+      for (int k = 0; k < n; ++k) {
+        if (k == i) continue;
+        const C gap = ai - a[static_cast<std::size_t>(k)];
+        if (gap == C(0)) return false;
+        numerator.multiply(ai - u[static_cast<std::size_t>(k)]);
+        denominator.multiply(gap);
+      }
+      q[static_cast<std::size_t>(i)] = numerator.over(denominator);
+    }
+    return true;
+  };
+  Scalar largest = 0;
+  for (int i = 0; i < n; ++i) {
+    const C ai = a[static_cast<std::size_t>(i)], ui = u[static_cast<std::size_t>(i)];
+    largest = std::max(largest, std::max(abs(ai.real()) + abs(ai.imag()), abs(ui.real()) + abs(ui.imag())));
+  }
+  const Scalar factor_bound = ldexp(Scalar(1), 79);  // 2 largest <= 2^80 bounds every factor's size
+  constexpr bool double_range =
+      (std::numeric_limits<Scalar>::max_exponent >= 1024) && (std::numeric_limits<Scalar>::min_exponent <= -1021);
+  // a few products: one at a time (the same results, without the arrays)
+  if (n < 8 || !double_range || !(largest <= factor_bound)) return one_at_a_time();
+  // structure of arrays: a, u; numerator and denominator mantissas, exponents
+  std::vector<Scalar> work(static_cast<std::size_t>(8 * n));
+  Scalar* ar = work.data();
+  Scalar* ai = ar + n;
+  Scalar* ur = ai + n;
+  Scalar* ui = ur + n;
+  Scalar* nr = ui + n;
+  Scalar* ni = nr + n;
+  Scalar* dr = ni + n;
+  Scalar* di = dr + n;
+  std::vector<int> exponent(static_cast<std::size_t>(2 * n), 0);
+  for (int i = 0; i < n; ++i) {
+    ar[i] = a[static_cast<std::size_t>(i)].real();
+    ai[i] = a[static_cast<std::size_t>(i)].imag();
+    ur[i] = u[static_cast<std::size_t>(i)].real();
+    ui[i] = u[static_cast<std::size_t>(i)].imag();
+    // (1 + 0i) (a_i - u_i), written as the complex product is
+    const Scalar zr = ar[i] - ur[i], zi = ai[i] - ui[i];
+    nr[i] = Scalar(1) * zr - Scalar(0) * zi;
+    ni[i] = Scalar(1) * zi + Scalar(0) * zr;
+    dr[i] = 1;
+    di[i] = 0;
+  }
+  const Scalar low = ldexp(Scalar(1), -462);
+  // renormalise as ScaledProduct::multiply does (only the moment differs); false: leave this path
+  const auto renormalise = [&](Scalar& re, Scalar& im, int& e) {
+    const Scalar size = abs(re) + abs(im);
+    if (!(size >= low) || !(size <= std::numeric_limits<Scalar>::max())) return false;
+    if (size > Scalar(1e100) || size < Scalar(1e-100)) {
+      int shift = 0;
+      if constexpr (std::is_same<Scalar, double>::value && std::numeric_limits<double>::is_iec559) {
+        // frexp and ldexp from the exponent bits (size is normal here): size = f 2^shift with
+        // f in [1/2, 1), and re, im times the exact power 2^-shift
+        std::uint64_t v;
+        std::memcpy(&v, &size, sizeof v);
+        const int biased = static_cast<int>((v >> 52) & 0x7ff);
+        shift = biased - 1022;
+        const std::uint64_t w = static_cast<std::uint64_t>(2045 - biased) << 52;
+        double power;
+        std::memcpy(&power, &w, sizeof power);
+        re *= power;
+        im *= power;
+      } else {
+        frexp(size, &shift);
+        re = ldexp(re, -shift);
+        im = ldexp(im, -shift);
+      }
+      e += shift;
+    }
+    return true;
+  };
+  for (int k = 0; k < n; ++k) {
+    paired_products_step<Scalar>(0, k, ar, ai, ar[k], ai[k], ur[k], ui[k], nr, ni, dr, di);
+    paired_products_step<Scalar>(k + 1, n, ar, ai, ar[k], ai[k], ur[k], ui[k], nr, ni, dr, di);
+    if (k % 8 == 7 || k == n - 1)
+      for (int i = 0; i < n; ++i)
+        if (!renormalise(nr[i], ni[i], exponent[static_cast<std::size_t>(i)]) ||
+            !renormalise(dr[i], di[i], exponent[static_cast<std::size_t>(n + i)]))
+          return one_at_a_time();
+  }
+  for (int i = 0; i < n; ++i) {
+    ScaledProduct<Scalar> numerator, denominator;
+    numerator.mantissa = C(nr[i], ni[i]);
+    numerator.exponent = exponent[static_cast<std::size_t>(i)];
+    denominator.mantissa = C(dr[i], di[i]);
+    denominator.exponent = exponent[static_cast<std::size_t>(n + i)];
+    q[static_cast<std::size_t>(i)] = numerator.over(denominator);
+  }
+  return true;
+}
 
 /// The floor of the relative pole error: PolePlacementOptions::pole_scale.
 template <class Scalar>
@@ -192,23 +378,44 @@ std::vector<int> match_poles(const std::vector<Complex<Scalar>>& poles, const st
 /// nearest value not yet taken), O(n^2): only used to order the factors of products, where any
 /// pairing is correct and a near one keeps the ratios near 1.
 template <class Scalar>
+void squared_distances(Eigen::Index count, const Scalar* __restrict re, const Scalar* __restrict im, Scalar pr, Scalar pi,
+                       Scalar* __restrict d) {
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const Scalar x = re[k] - pr, y = im[k] - pi;  // std::norm(value_k - p)
+    d[k] = x * x + y * y;
+  }
+}
+template <class Scalar>
 std::vector<int> pair_nearest(const std::vector<Complex<Scalar>>& poles, const std::vector<Complex<Scalar>>& values) {
   const std::size_t n = poles.size();
   std::vector<int> pair(n, -1);
-  std::vector<bool> used(values.size(), false);
-  for (std::size_t j = 0; j < n; ++j) {
-    int best = -1;
-    Scalar best_distance = 0;
-    for (std::size_t k = 0; k < values.size(); ++k) {
-      if (used[k]) continue;
-      const Scalar d = std::norm(values[k] - poles[j]);
-      if (best < 0 || d < best_distance) {
-        best = static_cast<int>(k);
-        best_distance = d;
-      }
+  // the values not yet taken, kept in ascending index order (so that a tie goes to the lowest
+  // index, as in a scan over all values), their distances computed in one vectorised loop
+  const std::size_t count = values.size();
+  std::vector<Scalar> work(3 * count);
+  Scalar* re = work.data();
+  Scalar* im = re + count;
+  Scalar* d = im + count;
+  std::vector<int> index(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    re[k] = values[k].real();
+    im[k] = values[k].imag();
+    index[k] = static_cast<int>(k);
+  }
+  std::size_t left = count;
+  for (std::size_t j = 0; j < n && left > 0; ++j) {
+    squared_distances<Scalar>(static_cast<Eigen::Index>(left), re, im, poles[j].real(), poles[j].imag(), d);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < left; ++k)
+      if (d[k] < d[best]) best = k;
+    pair[j] = index[best];
+    // remove entry `best`, keeping the order
+    for (std::size_t k = best; k + 1 < left; ++k) {
+      re[k] = re[k + 1];
+      im[k] = im[k + 1];
+      index[k] = index[k + 1];
     }
-    pair[j] = best;
-    used[static_cast<std::size_t>(best)] = true;
+    --left;
   }
   return pair;
 }
@@ -299,6 +506,32 @@ void small_determinant(const PlacementMatrix<Scalar>& a, Complex<Scalar>& det, S
   } while (std::next_permutation(s.begin(), s.end()));
 }
 
+/// One mode i's terms of the one-input sums of `achieved_for_diagonal`, for every pole j
+/// (separate arrays, __restrict: a loop the compiler vectorises).
+template <class Scalar>
+void modal_sums_step(int n, const Scalar* __restrict pr, const Scalar* __restrict pim, const Scalar* __restrict coincide,
+                     Scalar lr, Scalar li, Scalar rr, Scalar ri, Scalar rs, Scalar bs, Scalar ks, Scalar* __restrict f1r,
+                     Scalar* __restrict f1i, Scalar* __restrict f1s, Scalar* __restrict bx, Scalar* __restrict ky,
+                     Scalar* __restrict yxr, Scalar* __restrict yxi, Scalar* __restrict hit) {
+  using std::abs;
+  for (int j = 0; j < n; ++j) {
+    const Scalar dr = pr[j] - lr, di = pim[j] - li;  // d = p_j - l_i
+    const Scalar d2 = dr * dr + di * di;
+    hit[j] += d2 <= coincide[j] ? Scalar(1) : Scalar(0);
+    const Scalar inv2 = Scalar(1) / d2;
+    const Scalar vr = dr * inv2, vi = -di * inv2;  // 1 / d
+    f1r[j] += rr * vr - ri * vi;                     // += r1_i / d
+    f1i[j] += rr * vi + ri * vr;
+    // 1/|d| <= (|Re d| + |Im d|) / |d|^2 (within sqrt 2): a bound without a square root
+    f1s[j] += rs * (abs(dr) + abs(di)) * inv2;
+    bx[j] += bs * inv2;
+    ky[j] += ks * inv2;
+    const Scalar sr = vr * vr - vi * vi, si = vr * vi + vi * vr;  // 1 / d^2
+    yxr[j] += rr * sr - ri * si;                                  // += r1_i / d^2
+    yxi[j] += rr * si + ri * sr;
+  }
+}
+
 /// The achieved poles of a diagonal A = diag(l) with m <= 4 inputs, without an eigen-solve. The
 /// closed-loop characteristic polynomial is P(s) = prod_i (s - l_i) det(I + G(s)) with
 /// G(s) = K (s I - A)^{-1} B = sum_i K_i B_i / (s - l_i) (one input: 1 + sum_i k_i b_i / (s - l_i)).
@@ -340,9 +573,54 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
       term_size[static_cast<std::size_t>(i)] = out.K.col(i).cwiseAbs() * b.row(i).cwiseAbs();
     }
   }
+  // prod_i (p_j - l_i) / prod_{k != j} (p_j - p_k), the factors paired pole-by-matched-mode so
+  // that each ratio stays near 1
+  std::vector<C> pi_all;
+  {
+    std::vector<C> paired(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) paired[static_cast<std::size_t>(k)] = l(mode_of_pole[static_cast<std::size_t>(k)]);
+    if (!paired_products<Scalar>(poles, paired, pi_all)) return false;  // a repeated request: no separate discs
+  }
   std::vector<C> w(static_cast<std::size_t>(n));
   std::vector<Scalar> radius(static_cast<std::size_t>(n));
   if (m == 1) kappa.assign(static_cast<std::size_t>(n), Scalar(0));
+  // one input (the hot loop of the design loop's placements): the scalar sums of every pole j,
+  // f1_j = 1 + sum_i r1_i / (p_j - l_i), its size bound, |b|^2 and |k|^2 weighted by 1/|d|^2,
+  // and yx_j = sum_i r1_i / (p_j - l_i)^2; formed for all j together (i outer: independent
+  // sums, each in the order i = 0, 1, ... and with the complex product's formula, so that each
+  // is the same number as summed one j at a time)
+  std::vector<Scalar> sums(m == 1 ? static_cast<std::size_t>(11 * n) : 0);
+  if (m == 1) {
+    // disjoint parts of `sums`
+    Scalar* pr = sums.data();
+    Scalar* pim = pr + n;
+    Scalar* coincide = pim + n;
+    Scalar* f1r = coincide + n;
+    Scalar* f1i = f1r + n;
+    Scalar* f1s = f1i + n;
+    Scalar* bx = f1s + n;
+    Scalar* ky = bx + n;
+    Scalar* yxr = ky + n;
+    Scalar* yxi = yxr + n;
+    Scalar* hit = yxi + n;  // > 0: p_j at an open-loop eigenvalue (a count; a Scalar so that the loop vectorises)
+    for (int j = 0; j < n; ++j) {
+      const C p = poles[static_cast<std::size_t>(j)];
+      pr[j] = p.real();
+      pim[j] = p.imag();
+      coincide[j] = std::norm(Scalar(4) * u * std::max(abs(p), scale));
+      f1r[j] = 1;
+      f1i[j] = f1s[j] = bx[j] = ky[j] = yxr[j] = yxi[j] = hit[j] = 0;
+    }
+    for (int i = 0; i < n; ++i) {
+      const Scalar lr = l(i).real(), li = l(i).imag();
+      const Scalar rr = r1[static_cast<std::size_t>(i)].real(), ri = r1[static_cast<std::size_t>(i)].imag();
+      const Scalar rs = r1_size[static_cast<std::size_t>(i)], bs = b_size2[static_cast<std::size_t>(i)],
+                   ks = k_size2[static_cast<std::size_t>(i)];
+      modal_sums_step<Scalar>(n, pr, pim, coincide, lr, li, rr, ri, rs, bs, ks, f1r, f1i, f1s, bx, ky, yxr, yxi, hit);
+    }
+    for (int j = 0; j < n; ++j)
+      if (hit[j] > Scalar(0)) return false;  // p_j at an open-loop eigenvalue
+  }
   PlacementMatrix<Scalar> g(m, m);
   RM g_size(m, m), cofactor_size(m, m);
   for (int j = 0; j < n; ++j) {
@@ -351,27 +629,15 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
     g_size.setZero();
     Scalar bx = 0, ky = 0;
     C yx(0, 0);
-    const Scalar coincide = std::norm(Scalar(4) * u * std::max(abs(p), scale));
     if (m == 1) {
-      // one input: scalar sums (the hot loop of the design loop's placements)
-      C f1(1, 0);
-      Scalar f1_size = 0;
-      for (int i = 0; i < n; ++i) {
-        const C d = p - l(i);
-        const Scalar d2 = std::norm(d);
-        if (d2 <= coincide) return false;  // p_j at an open-loop eigenvalue
-        const Scalar inv2 = Scalar(1) / d2;
-        const C inv(d.real() * inv2, -d.imag() * inv2);
-        f1 += r1[static_cast<std::size_t>(i)] * inv;
-        // 1/|d| <= (|Re d| + |Im d|) / |d|^2 (within sqrt 2): a bound without a square root
-        f1_size += r1_size[static_cast<std::size_t>(i)] * (abs(d.real()) + abs(d.imag())) * inv2;
-        bx += b_size2[static_cast<std::size_t>(i)] * inv2;
-        ky += k_size2[static_cast<std::size_t>(i)] * inv2;
-        yx += r1[static_cast<std::size_t>(i)] * (inv * inv);
-      }
-      g(0, 0) = f1;
-      g_size(0, 0) = f1_size;
+      const std::size_t at = static_cast<std::size_t>(j), stride = static_cast<std::size_t>(n);
+      g(0, 0) = C(sums[3 * stride + at], sums[4 * stride + at]);
+      g_size(0, 0) = sums[5 * stride + at];
+      bx = sums[6 * stride + at];
+      ky = sums[7 * stride + at];
+      yx = C(sums[8 * stride + at], sums[9 * stride + at]);
     } else {
+      const Scalar coincide = std::norm(Scalar(4) * u * std::max(abs(p), scale));
       for (int i = 0; i < n; ++i) {
         const C d = p - l(i);
         const Scalar d2 = std::norm(d);
@@ -393,18 +659,7 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
     }
     // first-order rounding of det(I + G): of each entry of G (n terms), and of the expansion
     const Scalar f_error = gamma(n + 4) * (cofactor_size.cwiseProduct(g_size)).sum() + gamma(2 * m + 2) * permanent;
-    // prod_i (p - l_i) / prod_{k != j} (p - p_k), the factors paired pole-by-matched-mode so
-    // that each ratio stays near 1
-    ScaledProduct<Scalar> numerator, denominator;
-    numerator.multiply(p - l(mode_of_pole[static_cast<std::size_t>(j)]));
-    for (int k = 0; k < n; ++k) {
-      if (k == j) continue;
-      const C gap = p - poles[static_cast<std::size_t>(k)];
-      if (gap == C(0)) return false;  // a repeated request: no separate discs
-      numerator.multiply(p - l(mode_of_pole[static_cast<std::size_t>(k)]));
-      denominator.multiply(gap);
-    }
-    const C pi = numerator.over(denominator);
+    const C pi = pi_all[static_cast<std::size_t>(j)];
     w[static_cast<std::size_t>(j)] = f * pi;
     const Scalar w_size = abs(w[static_cast<std::size_t>(j)]);
     const Scalar rounding = Scalar(2) * f_error * abs(pi) + gamma(4 * n + 4) * w_size;
@@ -624,15 +879,12 @@ PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a,
   std::vector<int> pole_of_mode(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) pole_of_mode[static_cast<std::size_t>(mode_of_pole[static_cast<std::size_t>(j)])] = j;
   out.K.resize(1, n);
-  for (int i = 0; i < n; ++i) {
-    ScaledProduct<Scalar> numerator, denominator;
-    numerator.multiply(l(i) - poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(i)])]);
-    for (int k = 0; k < n; ++k)
-      if (k != i) {
-        numerator.multiply(l(i) - poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(k)])]);
-        denominator.multiply(l(i) - l(k));
-      }
-    out.K(0, i) = numerator.over(denominator) / b(i);
+  {
+    // k_i b_i = (l_i - p_(i)) prod_{k != i} (l_i - p_(k)) / (l_i - l_k), p_(k) the pole paired to mode k
+    std::vector<C> paired(static_cast<std::size_t>(n)), ratio;
+    for (int k = 0; k < n; ++k) paired[static_cast<std::size_t>(k)] = poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(k)])];
+    paired_products<Scalar>(lv, paired, ratio);  // the modes are distinct (checked above)
+    for (int i = 0; i < n; ++i) out.K(0, i) = ratio[static_cast<std::size_t>(i)] / b(i);
   }
   if (!out.K.allFinite()) {
     out.warning = "the modal gains overflow: the open-loop eigenvalues are too close for one input to separate them";
@@ -785,7 +1037,8 @@ PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scala
   for (const auto& p : poles) FLEXARM_CHECK(detail::is_finite(std::abs(p)), "poles", "must be finite");
   // a diagonal A has exact zeros off the diagonal: only its diagonal needs the finiteness check
   const bool diagonal = detail::is_diagonal_matrix<Scalar>(a);
-  FLEXARM_CHECK((diagonal ? a.diagonal().allFinite() : a.allFinite()) && b.allFinite(), "A, b", "must be finite");
+  FLEXARM_CHECK((diagonal ? a.diagonal().allFinite() : detail::all_finite<Scalar>(a)) && b.allFinite(), "A, b",
+                "must be finite");
   if (diagonal) return detail::place_modal_single_input<Scalar>(a, b, poles, options);
   return detail::place_hessenberg_single_input<Scalar>(a, b, poles, options);
 }
@@ -914,6 +1167,170 @@ EigenvectorSpace<Scalar> eigenvector_space(const PlacementMatrix<Scalar>& h, con
   return s;
 }
 
+/// For a diagonal A that is not real: the involution sigma of the states with
+/// a_{sigma(i)} = conj(a_i) and B's row sigma(i) = conj(row i) (exactly; a real mode with a real
+/// row is its own partner), the structure of a modal model of real dynamics in complex modal
+/// coordinates; empty when A, B do not have it.
+template <class Scalar>
+std::vector<int> conjugate_state_pairs(const PlacementMatrix<Scalar>& a, const PlacementMatrix<Scalar>& b) {
+  const int n = static_cast<int>(a.rows());
+  std::vector<int> sigma(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    if (sigma[static_cast<std::size_t>(i)] >= 0) continue;
+    for (int k = i; k < n; ++k)
+      if (sigma[static_cast<std::size_t>(k)] < 0 && a(k, k) == std::conj(a(i, i)) && b.row(k) == b.row(i).conjugate()) {
+        sigma[static_cast<std::size_t>(i)] = k;
+        sigma[static_cast<std::size_t>(k)] = i;
+        break;
+      }
+    if (sigma[static_cast<std::size_t>(i)] < 0) return {};
+  }
+  return sigma;
+}
+
+/// out0 = G d0, out1 = G d1 for a column-major n x n G (one pass over G, a loop the compiler
+/// vectorises; Eigen's general product would repack G for each of these n x 2 products).
+template <class Scalar>
+void times_two_vectors(Eigen::Index n, const Scalar* __restrict g, const Scalar* __restrict d0, const Scalar* __restrict d1,
+                       Scalar* __restrict out0, Scalar* __restrict out1) {
+  for (Eigen::Index i = 0; i < n; ++i) out0[i] = out1[i] = 0;
+  for (Eigen::Index l = 0; l < n; ++l) {
+    const Scalar* __restrict column = g + l * n;
+    const Scalar a = d0[l], b = d1[l];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out0[i] += column[i] * a;
+      out1[i] += column[i] * b;
+    }
+  }
+}
+
+/// G -= u0 r0 + u1 r1 (outer products; column-major n x n G, one pass).
+template <class Scalar>
+void subtract_rank_two(Eigen::Index n, Scalar* __restrict g, const Scalar* __restrict u0, const Scalar* __restrict u1,
+                       const Scalar* __restrict r0, const Scalar* __restrict r1) {
+  for (Eigen::Index l = 0; l < n; ++l) {
+    Scalar* __restrict column = g + l * n;
+    const Scalar a = r0[l], b = r1[l];
+    for (Eigen::Index i = 0; i < n; ++i) column[i] -= u0[i] * a + u1[i] * b;
+  }
+}
+
+/// The KNV sweeps in real arithmetic, for data with the conjugate structure (real A, B: sigma =
+/// identity; a complex modal model: sigma from conjugate_state_pairs) and conjugate-closed
+/// poles, each follower's eigenvector x_k = P conj(x_j) (P: the permutation sigma). In the
+/// coordinates z = Q^H x (Q unitary: z_i = (x_i + x_i') / sqrt 2, z_i' = i (x_i' - x_i) / sqrt 2
+/// for a state pair i < i' = sigma(i)) a pair's eigenvectors are z and conj(z), so
+/// X = Q Y M with Y = [..., Re z_j, Im z_j, ...] real and M constant: |det X| is |det Y| times a
+/// constant, row j of X^{-1} is (r_j - i r_k) Q^H / 2 (r: the rows of Y^{-1}), and one step
+/// replaces both columns of a pair by a real rank-two (Woodbury) update of Y^{-1}: the same
+/// iterates as the complex rank-one updates of the two columns in turn, with a quarter of their
+/// arithmetic. `coefficient` holds the leaders' starting coefficients on entry and every pole's
+/// on return (followers: the conjugate); `kappa` receives |x_j| |g_j|. Returns false when the
+/// starting eigenvectors are dependent.
+template <class Scalar>
+bool knv_conjugate_sweeps(const std::vector<EigenvectorSpace<Scalar>>& space, const std::vector<int>& partner,
+                          const std::vector<int>& sigma, const PolePlacementOptions<Scalar>& options,
+                          std::vector<PlacementVector<Scalar>>& coefficient, int& iterations, std::vector<Scalar>& kappa) {
+  using std::abs;
+  using std::log;
+  using std::sqrt;
+  using C = Complex<Scalar>;
+  using M = PlacementMatrix<Scalar>;
+  using V = PlacementVector<Scalar>;
+  using RM = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using RV = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  const int n = static_cast<int>(partner.size());
+  const Scalar half_root = sqrt(Scalar(0.5));
+  // Q^H applied to the rows of an x-space matrix
+  const auto to_z = [&](const M& xs) {
+    M z = xs;
+    for (int i = 0; i < n; ++i) {
+      const int k = sigma[static_cast<std::size_t>(i)];
+      if (k <= i) continue;
+      z.row(i) = (xs.row(i) + xs.row(k)) * half_root;
+      z.row(k) = (xs.row(k) - xs.row(i)) * C(0, half_root);
+    }
+    return z;
+  };
+  std::vector<M> basis(static_cast<std::size_t>(n));  // Q^H basis_j, leaders only
+  RM y(n, n);
+  for (int j = 0; j < n; ++j) {
+    const int k = partner[static_cast<std::size_t>(j)];
+    if (k < j) continue;
+    basis[static_cast<std::size_t>(j)] = to_z(space[static_cast<std::size_t>(j)].basis);
+    const V z = basis[static_cast<std::size_t>(j)] * coefficient[static_cast<std::size_t>(j)];
+    y.col(j) = z.real();
+    if (k != j) y.col(k) = z.imag();
+  }
+  Eigen::PartialPivLU<RM> lu(y);
+  if (!(lu.rcond() > NumericTraits<Scalar>::epsilon())) return false;
+  RM g = lu.inverse();  // rows r_j: r_j y_k = delta_jk
+  RV du(n), dv(n), gu(n), gv(n), r0(n), r1(n);
+  V w(n), c, z(n);
+  for (int sweep = 1; sweep <= options.max_sweeps; ++sweep) {
+    iterations = sweep;
+    Scalar change = 0;  // log |det X| gained this sweep
+    for (int j = 0; j < n; ++j) {
+      const int k = partner[static_cast<std::size_t>(j)];
+      if (k < j) continue;
+      const M& sj = basis[static_cast<std::size_t>(j)];
+      // the conjugate of X^{-1}'s row j, up to the factor 1/2: r_j + i r_k (a real pole: r_j)
+      if (k != j)
+        for (int i = 0; i < n; ++i) w(i) = C(g(j, i), g(k, i));
+      else
+        for (int i = 0; i < n; ++i) w(i) = C(g(j, i), 0);
+      c.noalias() = sj.adjoint() * w;  // projection of the normal of the others
+      const Scalar size = c.norm();
+      if (!(size > Scalar(0)) || !detail::is_finite(size)) continue;
+      c /= size;
+      z.noalias() = sj * c;
+      // the new columns: Re z (and Im z for a pair); Delta = [du, dv] their change
+      du = z.real() - y.col(j);
+      if (k == j)
+        dv.setZero();
+      else
+        dv = z.imag() - y.col(k);
+      times_two_vectors<Scalar>(n, g.data(), du.data(), dv.data(), gu.data(), gv.data());
+      Scalar det;
+      if (k == j) {
+        det = Scalar(1) + gu(j);
+        if (!(abs(det) > Scalar(1e-12))) continue;
+        r0 = g.row(j).transpose() / det;
+        r1.setZero();
+      } else {
+        // det X'/det X = det(I + E^T Y^{-1} Delta), E = [e_j, e_k]
+        const Scalar c00 = Scalar(1) + gu(j), c01 = gv(j), c10 = gu(k), c11 = Scalar(1) + gv(k);
+        det = c00 * c11 - c01 * c10;
+        if (!(abs(det) > Scalar(1e-12))) continue;
+        // Y'^{-1} = Y^{-1} - (Y^{-1} Delta) (I + E^T Y^{-1} Delta)^{-1} E^T Y^{-1}
+        r0 = (c11 * g.row(j) - c01 * g.row(k)).transpose() / det;
+        r1 = (c00 * g.row(k) - c10 * g.row(j)).transpose() / det;
+      }
+      subtract_rank_two<Scalar>(n, g.data(), gu.data(), gv.data(), r0.data(), r1.data());
+      y.col(j) = z.real();
+      if (k != j) y.col(k) = z.imag();
+      change += log(abs(det));
+      coefficient[static_cast<std::size_t>(j)] = c;
+    }
+    if (abs(change) <= options.sweep_tolerance) break;
+  }
+  kappa.assign(static_cast<std::size_t>(n), Scalar(0));
+  for (int j = 0; j < n; ++j) {
+    const int k = partner[static_cast<std::size_t>(j)];
+    if (k < j) continue;
+    if (k == j) {
+      kappa[static_cast<std::size_t>(j)] = y.col(j).norm() * g.row(j).norm();
+    } else {
+      // |x_j| = |z_j| = |(Re z, Im z)|, |g_j| = |r_j - i r_k| / 2
+      const Scalar x_size = sqrt(y.col(j).squaredNorm() + y.col(k).squaredNorm());
+      const Scalar g_size = sqrt(g.row(j).squaredNorm() + g.row(k).squaredNorm()) / Scalar(2);
+      kappa[static_cast<std::size_t>(j)] = kappa[static_cast<std::size_t>(k)] = x_size * g_size;
+      coefficient[static_cast<std::size_t>(k)] = coefficient[static_cast<std::size_t>(j)].conjugate();
+    }
+  }
+  return true;
+}
+
 }  // namespace detail
 
 /// Robust pole placement for several inputs: Kautsky, Nichols & Van Dooren (1985), method 0.
@@ -959,7 +1376,7 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
   FLEXARM_CHECK(a.cols() == n && b.rows() == n, "A, B", "A must be n x n and B n x m");
   FLEXARM_CHECK(m >= 1 && m <= n, "B", "needs between 1 and n columns");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
-  FLEXARM_CHECK(a.allFinite() && b.allFinite(), "A, B", "must be finite");
+  FLEXARM_CHECK(detail::all_finite<Scalar>(a) && b.allFinite(), "A, B", "must be finite");
   for (const auto& p : poles) FLEXARM_CHECK(detail::is_finite(std::abs(p)), "poles", "must be finite");
   if (m == 1) return place_poles_single_input<Scalar>(a, b.col(0), poles, options);
   if (m == n) return detail::place_square<Scalar>(a, b, poles, options);
@@ -993,7 +1410,24 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
         return out;
       }
   const Scalar scale = detail::pole_error_scale(poles, options);
-  const std::vector<int> partner = real_data ? detail::conjugate_partners(poles) : std::vector<int>(static_cast<std::size_t>(n), -1);
+  // the conjugate structure (real data, or a modal model of real dynamics with conjugate-closed
+  // poles from 8 states on): followers, and the sweeps in real arithmetic
+  std::vector<int> sigma;
+  std::vector<int> partner = real_data ? detail::conjugate_partners(poles) : std::vector<int>(static_cast<std::size_t>(n), -1);
+  if (real_data) {
+    sigma.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) sigma[static_cast<std::size_t>(i)] = i;
+  } else if (diagonal && n >= 8) {
+    sigma = detail::conjugate_state_pairs<Scalar>(a, b);
+    if (!sigma.empty()) {
+      partner = detail::conjugate_partners(poles);
+      if (!detail::conjugate_closed<Scalar>(partner)) {
+        sigma.clear();
+        partner.assign(static_cast<std::size_t>(n), -1);
+      }
+    }
+  }
+  const bool real_sweeps = n >= 8 && !sigma.empty() && detail::conjugate_closed<Scalar>(partner);
   // follower: a pole whose eigenvector is the conjugate of its partner's
   auto follower = [&](int j) {
     const int k = partner[static_cast<std::size_t>(j)];
@@ -1005,7 +1439,12 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
     auto& sj = space[static_cast<std::size_t>(j)];
     if (follower(j)) {
       const auto& lead = space[static_cast<std::size_t>(partner[static_cast<std::size_t>(j)])];
-      sj.basis = lead.basis.conjugate();
+      if (real_data) {
+        sj.basis = lead.basis.conjugate();
+      } else {  // P conj(basis): row i from row sigma(i)
+        sj.basis.resize(lead.basis.rows(), lead.basis.cols());
+        for (int i = 0; i < n; ++i) sj.basis.row(i) = lead.basis.row(sigma[static_cast<std::size_t>(i)]).conjugate();
+      }
       sj.input = lead.input.conjugate();
     } else {
       sj = detail::eigenvector_space<Scalar>(h, bt, poles[static_cast<std::size_t>(j)], diagonal, floor);
@@ -1039,52 +1478,65 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
       x.col(k) = x.col(j).conjugate();
     }
   }
-  Eigen::PartialPivLU<M> lu(x);
-  if (!(lu.rcond() > NumericTraits<Scalar>::epsilon())) {
-    out.warning = "no independent set of closed-loop eigenvectors to start from: the poles cannot be placed "
-                  "(uncontrollable model, or a pole repeated more often than there are inputs)";
-    return out;
-  }
-  M g = lu.inverse();  // rows g_j: g_j x_k = delta_jk
-  // replace column j of X by xj, updating G = X^{-1}; returns log|det X'/det X| (or NaN: skipped)
-  auto replace = [&](int j, const V& xj) -> Scalar {
-    const V delta = xj - x.col(j);
-    const C denominator = C(1) + (g.row(j) * delta).value();
-    if (!(abs(denominator) > Scalar(1e-12))) return std::numeric_limits<Scalar>::quiet_NaN();
-    const V gd = g * delta;
-    const Eigen::Matrix<C, 1, Eigen::Dynamic> gj = g.row(j) / denominator;
-    g.noalias() -= gd * gj;
-    x.col(j) = xj;
-    return log(abs(denominator));
-  };
-  for (int sweep = 1; sweep <= options.max_sweeps; ++sweep) {
-    out.iterations = sweep;
-    Scalar change = 0;  // log |det X| gained this sweep
-    for (int j = 0; j < n; ++j) {
-      if (follower(j)) continue;
-      const auto& s = space[static_cast<std::size_t>(j)];
-      V c = s.basis.adjoint() * g.row(j).adjoint();  // projection of the normal of the others
-      const Scalar size = c.norm();
-      if (!(size > Scalar(0)) || !detail::is_finite(size)) continue;
-      c /= size;
-      const V xj = s.basis * c;
-      const V previous = x.col(j);
-      const Scalar gained = replace(j, xj);
-      if (std::isnan(static_cast<double>(gained))) continue;
-      const int k = partner[static_cast<std::size_t>(j)];
-      if (k > j) {
-        const Scalar also = replace(k, xj.conjugate());
-        if (std::isnan(static_cast<double>(also))) {
-          replace(j, previous);  // keep the pair conjugate: undo the step
-          continue;
-        }
-        coefficient[static_cast<std::size_t>(k)] = c.conjugate();
-        change += also;
-      }
-      coefficient[static_cast<std::size_t>(j)] = c;
-      change += gained;
+  std::vector<Scalar> kappa;
+  const char* const dependent_start = "no independent set of closed-loop eigenvectors to start from: the poles cannot be "
+                                      "placed (uncontrollable model, or a pole repeated more often than there are inputs)";
+  if (real_sweeps) {
+    if (!detail::knv_conjugate_sweeps<Scalar>(space, partner, sigma, options, coefficient, out.iterations, kappa)) {
+      out.warning = dependent_start;
+      return out;
     }
-    if (abs(change) <= options.sweep_tolerance) break;
+    for (int j = 0; j < n; ++j) x.col(j) = space[static_cast<std::size_t>(j)].basis * coefficient[static_cast<std::size_t>(j)];
+  } else {
+    Eigen::PartialPivLU<M> lu(x);
+    if (!(lu.rcond() > NumericTraits<Scalar>::epsilon())) {
+      out.warning = dependent_start;
+      return out;
+    }
+    M g = lu.inverse();  // rows g_j: g_j x_k = delta_jk
+    // replace column j of X by xj, updating G = X^{-1}; returns log|det X'/det X| (or NaN: skipped)
+    auto replace = [&](int j, const V& xj) -> Scalar {
+      const V delta = xj - x.col(j);
+      const C denominator = C(1) + (g.row(j) * delta).value();
+      if (!(abs(denominator) > Scalar(1e-12))) return std::numeric_limits<Scalar>::quiet_NaN();
+      const V gd = g * delta;
+      const Eigen::Matrix<C, 1, Eigen::Dynamic> gj = g.row(j) / denominator;
+      g.noalias() -= gd * gj;
+      x.col(j) = xj;
+      return log(abs(denominator));
+    };
+    for (int sweep = 1; sweep <= options.max_sweeps; ++sweep) {
+      out.iterations = sweep;
+      Scalar change = 0;  // log |det X| gained this sweep
+      for (int j = 0; j < n; ++j) {
+        if (follower(j)) continue;
+        const auto& s = space[static_cast<std::size_t>(j)];
+        V c = s.basis.adjoint() * g.row(j).adjoint();  // projection of the normal of the others
+        const Scalar size = c.norm();
+        if (!(size > Scalar(0)) || !detail::is_finite(size)) continue;
+        c /= size;
+        const V xj = s.basis * c;
+        const V previous = x.col(j);
+        const Scalar gained = replace(j, xj);
+        if (std::isnan(static_cast<double>(gained))) continue;
+        const int k = partner[static_cast<std::size_t>(j)];
+        if (k > j) {
+          const Scalar also = replace(k, xj.conjugate());
+          if (std::isnan(static_cast<double>(also))) {
+            replace(j, previous);  // keep the pair conjugate: undo the step
+            continue;
+          }
+          coefficient[static_cast<std::size_t>(k)] = c.conjugate();
+          change += also;
+        }
+        coefficient[static_cast<std::size_t>(j)] = c;
+        change += gained;
+      }
+      if (abs(change) <= options.sweep_tolerance) break;
+    }
+    // kappa_j = |x_j| |g_j| from G = X^{-1} as updated (rounding in G changes kappa, a
+    // sensitivity, only in its last digits)
+    for (int j = 0; j < n; ++j) kappa.push_back(x.col(j).norm() * g.row(j).norm());
   }
   // K~ X = [W_1 a_1, ..., W_n a_n], from a fresh factorisation of X
   M w(m, n);
@@ -1099,13 +1551,10 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
     return out;
   }
   if (real_data && detail::conjugate_closed<Scalar>(partner)) out.K = out.K.real().template cast<C>();
-  // kappa_j = |x_j| |g_j| from G = X^{-1} as updated (rounding in G changes kappa, a
-  // sensitivity, only in its last digits)
-  std::vector<Scalar> kappa;
-  for (int j = 0; j < n; ++j) kappa.push_back(x.col(j).norm() * g.row(j).norm());
   if (diagonal && detail::achieved_for_diagonal<Scalar>(out, a.diagonal(), b, poles, mode_of_pole, scale, kappa)) {
     const std::string before = out.warning;
-    detail::judge_placement<Scalar>(out, poles, kappa, M(a - b * out.K).norm(), true, options, scale);
+    // lazyProduct: B K (n x m times m x n) without the general product's packing
+    detail::judge_placement<Scalar>(out, poles, kappa, M(a - b.lazyProduct(out.K)).norm(), true, options, scale);
     if (out.status == Status::converged) return out;
     out.warning = before;  // not confirmed by the certificate: the eigen-solve decides
   }
