@@ -4,6 +4,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "flexarm/control/pole_placement.hpp"
@@ -468,4 +469,87 @@ TEST_CASE("the paper's 2-state case: the Fig. 4-1 arm's modal model, one joint t
   // and Ackermann's formula, exact enough at order 2, gives the same unique gain
   const auto ack = ackermann<double>(model.A(), model.B.col(0), poles);
   CHECK((ack.K - r.K).norm() <= 1e-12 * std::max(1.0, ack.condition) * r.K.norm());
+}
+
+TEST_CASE("KNV in real arithmetic (8+ states with the conjugate structure): real data and modal models",
+          "[control][placement][knv]") {
+  // the closed loop's eigenvalue condition number by an eigen-solve, kappa_j = |x_j| |y_j| (y_j
+  // the rows of X^{-1}): independent of the sweeps' updated inverse that PolePlacement::condition
+  // comes from
+  const auto eigen_condition = [](const CM& closed) {
+    Eigen::ComplexEigenSolver<CM> es(closed, true);
+    const CM left = es.eigenvectors().inverse();
+    double worst = 0;
+    for (int j = 0; j < closed.rows(); ++j) worst = std::max(worst, es.eigenvectors().col(j).norm() * left.row(j).norm());
+    return worst;
+  };
+  SECTION("real data (Hessenberg coordinates)") {
+    std::mt19937 rng(11);
+    std::normal_distribution<double> n01;
+    for (int trial = 0; trial < 6; ++trial) {
+      const int n = 8 + 2 * trial, m = 2 + trial % 2;
+      CM a(n, n), b(n, m);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) b(i, j) = n01(rng);
+        for (int j = 0; j < n; ++j) a(i, j) = n01(rng);
+      }
+      std::vector<complex> poles;
+      for (int i = 0; i < n / 2; ++i) {
+        poles.push_back({-1.0 - i, 1.0 + 0.5 * i});
+        poles.push_back({-1.0 - i, -1.0 - 0.5 * i});
+      }
+      if (trial % 2) poles[0] = -20.0, poles[1] = -21.0;  // real poles too (a rank-one step)
+      const auto r = place_poles<double>(a, b, poles);
+      INFO("n = " << n << ", m = " << m << ": " << r.warning);
+      REQUIRE(r.status == Status::converged);
+      CHECK(r.K.imag().cwiseAbs().maxCoeff() == 0.0);
+      // as for the smaller real systems: kappa eps |A - B K| bounds the error
+      CHECK(placement_error(a, b, r.K, poles) <= 1e-13 * std::max(1.0, r.condition) * std::max(1.0, (a - b * r.K).norm()));
+      // the condition number from the rank-two updated Y^{-1} against the eigen-solve's: both are
+      // first-order exact, the updates add rounding of about sweeps * n * eps * cond(X)^2, far
+      // below 1e-6 for these cond < 1e3
+      const double reference = eigen_condition(a - b * r.K);
+      CHECK(std::abs(r.condition - reference) <= 1e-6 * reference);
+    }
+  }
+  SECTION("modal model: conjugate rows, a gain with the same structure") {
+    std::mt19937 rng(12);
+    for (int n : {8, 9, 20, 41})
+      for (int m : {2, 3}) {
+        const Modal s = random_modal(rng, n, m);
+        const auto r = place_poles<double>(s.a, s.b, s.poles);
+        INFO("n = " << n << ", m = " << m << ": " << r.warning);
+        REQUIRE(r.status == Status::converged);
+        CHECK(placement_error(s.a, s.b, r.K, s.poles) <= 1e-8);
+        // conjugate states (i, i + 1) and conjugate poles with conjugate eigenvectors (the
+        // follower x_k = P conj x_j) make K's column i + 1 the conjugate of column i, i.e. a
+        // real gain in real coordinates; only the final solve K X = W rounds it, by about
+        // eps cond(X) |K| (cond(X) < 1e3 here, so 1e-10 leaves a margin of 1e3)
+        for (int i = 0; i + 1 < n; i += 2) CHECK((r.K.col(i + 1) - r.K.col(i).conjugate()).norm() <= 1e-10 * r.K.norm());
+        const double reference = eigen_condition(s.a - s.b * r.K);
+        CHECK(std::abs(r.condition - reference) <= 1e-6 * reference);
+      }
+  }
+}
+
+TEST_CASE("a diagonal A: -0 off the diagonal is still diagonal; a non-finite entry anywhere is refused",
+          "[control][placement][errors]") {
+  CM a = CM::Zero(3, 3), b(3, 1);
+  a(0, 0) = complex(-1, 2);
+  a(1, 1) = complex(-1, -2);
+  a(2, 2) = -3.0;
+  b << 1.0, 1.0, 1.0;
+  const std::vector<complex> poles{{-2, 2}, {-2, -2}, -4.0};
+  a(1, 0) = complex(-0.0, -0.0);  // compares equal to 0
+  CHECK(place_poles<double>(a, b, poles).method == "modal closed form");
+  a(1, 0) = complex(0, 1e-300);  // not 0: the general method
+  CHECK(place_poles<double>(a, b, poles).method == "Hessenberg eigenvectors");
+  a(1, 0) = complex(std::nan(""), 0);
+  CHECK_THROWS_AS(place_poles<double>(a, b, poles), invalid_argument);
+  a(1, 0) = 0;
+  a(2, 0) = complex(0, std::numeric_limits<double>::infinity());
+  CHECK_THROWS_AS(place_poles<double>(a, b, poles), invalid_argument);
+  a(2, 0) = 0;
+  a(2, 2) = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(place_poles<double>(a, b, poles), invalid_argument);
 }

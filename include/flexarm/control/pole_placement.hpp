@@ -99,17 +99,17 @@ bool is_real_matrix(const Eigen::MatrixBase<Derived>& a) {
   return true;
 }
 
-/// The bits of x[0..len) or-ed together, the sign bits left out (so that -0 counts as 0; 0:
-/// every entry is +-0), and whether any entry has all exponent bits set (inf or NaN): integer
-/// loops that the compiler vectorises, for the O(n^2) checks of a diagonal A.
-inline std::uint64_t or_magnitude_bits(const double* __restrict x, Eigen::Index len) {
-  std::uint64_t bits = 0;
+/// How many of x[0..len) are not +-0 (NaN counts as nonzero, as for x != 0), and whether any
+/// has all exponent bits set (inf or NaN): integer loops that the compiler vectorises, for the
+/// O(n^2) checks of a diagonal A.
+inline std::uint64_t count_nonzero(const double* __restrict x, Eigen::Index len) {
+  std::uint64_t count = 0;
   for (Eigen::Index i = 0; i < len; ++i) {
     std::uint64_t v;
     std::memcpy(&v, x + i, sizeof v);
-    bits |= v & 0x7fffffffffffffffULL;
+    count += ((v & 0x7fffffffffffffffULL) + 0x7fffffffffffffffULL) >> 63;  // 1 unless v is +-0
   }
-  return bits;
+  return count;
 }
 inline bool any_not_finite(const double* __restrict x, Eigen::Index len) {
   std::uint64_t top = 0;
@@ -128,12 +128,10 @@ bool is_diagonal_matrix(const PlacementMatrix<Scalar>& a) {
     const double* x = reinterpret_cast<const double*>(a.data());
     const Eigen::Index n = a.rows();
     if (a.cols() != n) return false;
-    std::uint64_t bits = 0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      bits |= or_magnitude_bits(x + 2 * j * n, 2 * j);
-      bits |= or_magnitude_bits(x + 2 * (j * n + j + 1), 2 * (n - j - 1));
-    }
-    return bits == 0;
+    // nonzero entries of the whole matrix minus those of the diagonal
+    std::uint64_t diagonal = 0;
+    for (Eigen::Index j = 0; j < n; ++j) diagonal += count_nonzero(x + 2 * (j * n + j), 2);
+    return count_nonzero(x, 2 * n * n) == diagonal;
   } else {
     for (Eigen::Index j = 0; j < a.cols(); ++j)
       for (Eigen::Index i = 0; i < a.rows(); ++i)
@@ -209,7 +207,7 @@ void paired_products_step(int begin, int end, const Scalar* __restrict ar, const
   }
 }
 
-/// The n ratios q_i = prod_k (a_i - u_k) / prod_{k != i} (a_i - a_k), the numerator's factors
+/// The n ratios q_i = prod_k (a_i - u(k)) / prod_{k != i} (a_i - a_k), the numerator's factors
 /// taken in the order k = i, then k != i ascending, each product a ScaledProduct: the closed-form
 /// modal gains (a = l, u = the poles paired to the modes) and the Weierstrass corrections (a =
 /// the poles, u = the modes paired to the poles). Returns false when a denominator factor is 0
@@ -224,34 +222,32 @@ void paired_products_step(int begin, int end, const Scalar* __restrict ar, const
 /// 1e100) and checked afterwards for underflow (a product that fell below 2^-1022 within a block
 /// cannot climb back above 2^-462 by its end). Otherwise, and when a product is 0, the products
 /// are formed one factor at a time as before.
-template <class Scalar>
-bool paired_products(const std::vector<Complex<Scalar>>& a, const std::vector<Complex<Scalar>>& u,
-                     std::vector<Complex<Scalar>>& q) {
+template <class Scalar, class U>
+bool paired_products(const std::vector<Complex<Scalar>>& a, const U& u, Complex<Scalar>* q) {
   using std::abs;
   using std::frexp;
   using std::ldexp;
   using C = Complex<Scalar>;
   const int n = static_cast<int>(a.size());
-  q.resize(static_cast<std::size_t>(n));
   const auto one_at_a_time = [&]() {
     for (int i = 0; i < n; ++i) {
       const C ai = a[static_cast<std::size_t>(i)];
       ScaledProduct<Scalar> numerator, denominator;
-      numerator.multiply(ai - u[static_cast<std::size_t>(i)]);
+      numerator.multiply(ai - u(i));
       for (int k = 0; k < n; ++k) {
         if (k == i) continue;
         const C gap = ai - a[static_cast<std::size_t>(k)];
         if (gap == C(0)) return false;
-        numerator.multiply(ai - u[static_cast<std::size_t>(k)]);
+        numerator.multiply(ai - u(k));
         denominator.multiply(gap);
       }
-      q[static_cast<std::size_t>(i)] = numerator.over(denominator);
+      q[i] = numerator.over(denominator);
     }
     return true;
   };
   Scalar largest = 0;
   for (int i = 0; i < n; ++i) {
-    const C ai = a[static_cast<std::size_t>(i)], ui = u[static_cast<std::size_t>(i)];
+    const C ai = a[static_cast<std::size_t>(i)], ui = u(i);
     largest = std::max(largest, std::max(abs(ai.real()) + abs(ai.imag()), abs(ui.real()) + abs(ui.imag())));
   }
   const Scalar factor_bound = ldexp(Scalar(1), 79);  // 2 largest <= 2^80 bounds every factor's size
@@ -273,8 +269,8 @@ bool paired_products(const std::vector<Complex<Scalar>>& a, const std::vector<Co
   for (int i = 0; i < n; ++i) {
     ar[i] = a[static_cast<std::size_t>(i)].real();
     ai[i] = a[static_cast<std::size_t>(i)].imag();
-    ur[i] = u[static_cast<std::size_t>(i)].real();
-    ui[i] = u[static_cast<std::size_t>(i)].imag();
+    ur[i] = u(i).real();
+    ui[i] = u(i).imag();
     // (1 + 0i) (a_i - u_i), written as the complex product is
     const Scalar zr = ar[i] - ur[i], zi = ai[i] - ui[i];
     nr[i] = Scalar(1) * zr - Scalar(0) * zi;
@@ -325,7 +321,7 @@ bool paired_products(const std::vector<Complex<Scalar>>& a, const std::vector<Co
     numerator.exponent = exponent[static_cast<std::size_t>(i)];
     denominator.mantissa = C(dr[i], di[i]);
     denominator.exponent = exponent[static_cast<std::size_t>(n + i)];
-    q[static_cast<std::size_t>(i)] = numerator.over(denominator);
+    q[i] = numerator.over(denominator);
   }
   return true;
 }
@@ -385,6 +381,38 @@ void squared_distances(Eigen::Index count, const Scalar* __restrict re, const Sc
     d[k] = x * x + y * y;
   }
 }
+/// The index that `best = 0; for k: if (d[k] < d[best]) best = k;` finds (the first smallest,
+/// d[0] kept when it is NaN), with four independent running minima instead of one chain.
+template <class Scalar>
+std::size_t first_smallest(std::size_t count, const Scalar* d) {
+  std::size_t best = 0;
+  Scalar best_distance = d[0];
+  if (std::isnan(static_cast<double>(best_distance))) return 0;
+  std::size_t lane_best[4] = {0, 0, 0, 0};
+  Scalar lane_distance[4];
+  for (Scalar& x : lane_distance) x = best_distance;
+  std::size_t k = 1;
+  for (; k + 4 <= count; k += 4)
+    for (std::size_t t = 0; t < 4; ++t) {
+      const bool nearer = d[k + t] < lane_distance[t];
+      lane_best[t] = nearer ? k + t : lane_best[t];
+      lane_distance[t] = nearer ? d[k + t] : lane_distance[t];
+    }
+  for (; k < count; ++k)
+    if (d[k] < lane_distance[0]) {
+      lane_best[0] = k;
+      lane_distance[0] = d[k];
+    }
+  // each lane holds its first smallest (or 0 with d[0]); the overall first smallest is the
+  // lowest index among the lanes' smallest values
+  for (std::size_t t = 0; t < 4; ++t)
+    if (lane_distance[t] < best_distance || (lane_distance[t] == best_distance && lane_best[t] < best)) {
+      best = lane_best[t];
+      best_distance = lane_distance[t];
+    }
+  return best;
+}
+
 template <class Scalar>
 std::vector<int> pair_nearest(const std::vector<Complex<Scalar>>& poles, const std::vector<Complex<Scalar>>& values) {
   const std::size_t n = poles.size();
@@ -392,23 +420,21 @@ std::vector<int> pair_nearest(const std::vector<Complex<Scalar>>& poles, const s
   // the values not yet taken, kept in ascending index order (so that a tie goes to the lowest
   // index, as in a scan over all values), their distances computed in one vectorised loop
   const std::size_t count = values.size();
-  std::vector<Scalar> work(3 * count);
+  std::vector<Scalar> work(4 * count);  // one allocation; the indices as Scalars (exact)
   Scalar* re = work.data();
   Scalar* im = re + count;
   Scalar* d = im + count;
-  std::vector<int> index(count);
+  Scalar* index = d + count;
   for (std::size_t k = 0; k < count; ++k) {
     re[k] = values[k].real();
     im[k] = values[k].imag();
-    index[k] = static_cast<int>(k);
+    index[k] = Scalar(static_cast<double>(k));
   }
   std::size_t left = count;
   for (std::size_t j = 0; j < n && left > 0; ++j) {
     squared_distances<Scalar>(static_cast<Eigen::Index>(left), re, im, poles[j].real(), poles[j].imag(), d);
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < left; ++k)
-      if (d[k] < d[best]) best = k;
-    pair[j] = index[best];
+    const std::size_t best = first_smallest<Scalar>(left, d);
+    pair[j] = static_cast<int>(index[best]);
     // remove entry `best`, keeping the order
     for (std::size_t k = best; k + 1 < left; ++k) {
       re[k] = re[k + 1];
@@ -506,6 +532,26 @@ void small_determinant(const PlacementMatrix<Scalar>& a, Complex<Scalar>& det, S
   } while (std::next_permutation(s.begin(), s.end()));
 }
 
+/// How many of (re_k, im_k), k < count, equal (x, y) exactly.
+template <class Scalar>
+Scalar count_equal(int count, const Scalar* __restrict re, const Scalar* __restrict im, Scalar x, Scalar y) {
+  Scalar equal = 0;  // a count as a Scalar, so that the loop vectorises
+  for (int k = 0; k < count; ++k) equal += (re[k] == x) & (im[k] == y) ? Scalar(1) : Scalar(0);
+  return equal;
+}
+
+/// Whether the disc (pr + i pi, r) meets any of the discs (re_k + i im_k, radius_k), k < count.
+template <class Scalar>
+bool discs_meet(int count, const Scalar* __restrict re, const Scalar* __restrict im, const Scalar* __restrict radius,
+                Scalar pr, Scalar pi, Scalar r) {
+  Scalar met = 0;  // a count as a Scalar, so that the loop vectorises
+  for (int k = 0; k < count; ++k) {
+    const Scalar x = pr - re[k], y = pi - im[k], s = r + radius[k];
+    met += x * x + y * y <= s * s ? Scalar(1) : Scalar(0);
+  }
+  return met > Scalar(0);
+}
+
 /// One mode i's terms of the one-input sums of `achieved_for_diagonal`, for every pole j
 /// (separate arrays, __restrict: a loop the compiler vectorises).
 template <class Scalar>
@@ -575,13 +621,9 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
   }
   // prod_i (p_j - l_i) / prod_{k != j} (p_j - p_k), the factors paired pole-by-matched-mode so
   // that each ratio stays near 1
-  std::vector<C> pi_all;
-  {
-    std::vector<C> paired(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k) paired[static_cast<std::size_t>(k)] = l(mode_of_pole[static_cast<std::size_t>(k)]);
-    if (!paired_products<Scalar>(poles, paired, pi_all)) return false;  // a repeated request: no separate discs
-  }
-  std::vector<C> w(static_cast<std::size_t>(n));
+  std::vector<C> w(static_cast<std::size_t>(n));  // first these ratios pi_j, then W_j = f_j pi_j
+  if (!paired_products<Scalar>(poles, [&](int k) { return C(l(mode_of_pole[static_cast<std::size_t>(k)])); }, w.data()))
+    return false;  // a repeated request: no separate discs
   std::vector<Scalar> radius(static_cast<std::size_t>(n));
   if (m == 1) kappa.assign(static_cast<std::size_t>(n), Scalar(0));
   // one input (the hot loop of the design loop's placements): the scalar sums of every pole j,
@@ -589,7 +631,11 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
   // and yx_j = sum_i r1_i / (p_j - l_i)^2; formed for all j together (i outer: independent
   // sums, each in the order i = 0, 1, ... and with the complex product's formula, so that each
   // is the same number as summed one j at a time)
-  std::vector<Scalar> sums(m == 1 ? static_cast<std::size_t>(11 * n) : 0);
+  // one allocation: 11 n for the sums below, then |p_j| (one input: formed once), then the
+  // poles' real and imaginary parts for the disc test
+  std::vector<Scalar> sums(static_cast<std::size_t>(m == 1 ? 14 * n : 3 * n));
+  Scalar* const pole_size = sums.data() + (m == 1 ? 11 * n : 0);
+  Scalar* const parts = pole_size + n;
   if (m == 1) {
     // disjoint parts of `sums`
     Scalar* pr = sums.data();
@@ -607,7 +653,8 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
       const C p = poles[static_cast<std::size_t>(j)];
       pr[j] = p.real();
       pim[j] = p.imag();
-      coincide[j] = std::norm(Scalar(4) * u * std::max(abs(p), scale));
+      pole_size[j] = abs(p);
+      coincide[j] = std::norm(Scalar(4) * u * std::max(pole_size[j], scale));
       f1r[j] = 1;
       f1i[j] = f1s[j] = bx[j] = ky[j] = yxr[j] = yxi[j] = hit[j] = 0;
     }
@@ -623,6 +670,7 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
   }
   PlacementMatrix<Scalar> g(m, m);
   RM g_size(m, m), cofactor_size(m, m);
+  const Scalar gamma_entry = gamma(n + 4), gamma_expansion = gamma(2 * m + 2), gamma_product = gamma(4 * n + 4);
   for (int j = 0; j < n; ++j) {
     const C p = poles[static_cast<std::size_t>(j)];
     g.setIdentity();
@@ -658,25 +706,34 @@ bool achieved_for_diagonal(PolePlacement<Scalar>& out, const PlacementVector<Sca
       small_determinant<Scalar>(g, f, permanent, cofactor_size);
     }
     // first-order rounding of det(I + G): of each entry of G (n terms), and of the expansion
-    const Scalar f_error = gamma(n + 4) * (cofactor_size.cwiseProduct(g_size)).sum() + gamma(2 * m + 2) * permanent;
-    const C pi = pi_all[static_cast<std::size_t>(j)];
+    // (one input: cofactor 1, the same sum without the 1 x 1 matrices)
+    const Scalar f_error = m == 1 ? gamma_entry * g_size(0, 0) + gamma_expansion * permanent
+                                  : gamma_entry * (cofactor_size.cwiseProduct(g_size)).sum() + gamma_expansion * permanent;
+    const C pi = w[static_cast<std::size_t>(j)];
     w[static_cast<std::size_t>(j)] = f * pi;
     const Scalar w_size = abs(w[static_cast<std::size_t>(j)]);
-    const Scalar rounding = Scalar(2) * f_error * abs(pi) + gamma(4 * n + 4) * w_size;
+    const Scalar rounding = Scalar(2) * f_error * abs(pi) + gamma_product * w_size;
     radius[static_cast<std::size_t>(j)] = Scalar(n) * (w_size + rounding);
     if (!detail::is_finite(radius[static_cast<std::size_t>(j)])) return false;
   }
-  for (int j = 0; j < n; ++j)
-    for (int k = j + 1; k < n; ++k)
-      if (std::norm(poles[static_cast<std::size_t>(j)] - poles[static_cast<std::size_t>(k)]) <=
-          std::norm(radius[static_cast<std::size_t>(j)] + radius[static_cast<std::size_t>(k)]))
+  {
+    // disjoint discs: |p_j - p_k| > r_j + r_k for every pair (squared, as std::norm forms them)
+    for (int j = 0; j < n; ++j) {
+      parts[j] = poles[static_cast<std::size_t>(j)].real();
+      parts[n + j] = poles[static_cast<std::size_t>(j)].imag();
+    }
+    for (int j = 0; j + 1 < n; ++j)
+      if (discs_meet<Scalar>(n - j - 1, parts + j + 1, parts + n + j + 1, radius.data() + j + 1, parts[j], parts[n + j],
+                             radius[static_cast<std::size_t>(j)]))
         return false;
+  }
   out.achieved_poles.resize(static_cast<std::size_t>(n));
   out.pole_error = 0;
   for (int j = 0; j < n; ++j) {
     const C p = poles[static_cast<std::size_t>(j)];
     out.achieved_poles[static_cast<std::size_t>(j)] = p - w[static_cast<std::size_t>(j)];
-    out.pole_error = std::max(out.pole_error, radius[static_cast<std::size_t>(j)] / std::max(abs(p), scale));
+    const Scalar size = m == 1 ? pole_size[j] : abs(p);
+    out.pole_error = std::max(out.pole_error, radius[static_cast<std::size_t>(j)] / std::max(size, scale));
   }
   return true;
 }
@@ -853,6 +910,18 @@ PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a,
   out.method = "modal closed form";
   out.iterations = 1;
   const PlacementVector<Scalar> l = a.diagonal();
+  // a repeated eigenvalue at all? (a vectorised count; the messages below name the first)
+  bool repeated = n < 8;  // a few modes: the direct comparisons below
+  if (!repeated) {
+    std::vector<Scalar> parts(static_cast<std::size_t>(2 * n));
+    for (int i = 0; i < n; ++i) {
+      parts[static_cast<std::size_t>(i)] = l(i).real();
+      parts[static_cast<std::size_t>(n + i)] = l(i).imag();
+    }
+    for (int i = 0; i + 1 < n && !repeated; ++i)
+      repeated = count_equal<Scalar>(n - i - 1, parts.data() + i + 1, parts.data() + n + i + 1,
+                                     parts[static_cast<std::size_t>(i)], parts[static_cast<std::size_t>(n + i)]) > 0;
+  }
   for (int i = 0; i < n; ++i) {
     if (b(i) == C(0)) {
       std::ostringstream s;
@@ -861,7 +930,7 @@ PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a,
       out.warning = s.str();
       return out;
     }
-    for (int k = i + 1; k < n; ++k)
+    for (int k = i + 1; k < n && repeated; ++k)
       if (l(i) == l(k)) {
         std::ostringstream s;
         s << "modes " << i << " and " << k << " share the eigenvalue " << l(i)
@@ -881,10 +950,10 @@ PolePlacement<Scalar> place_modal_single_input(const PlacementMatrix<Scalar>& a,
   out.K.resize(1, n);
   {
     // k_i b_i = (l_i - p_(i)) prod_{k != i} (l_i - p_(k)) / (l_i - l_k), p_(k) the pole paired to mode k
-    std::vector<C> paired(static_cast<std::size_t>(n)), ratio;
-    for (int k = 0; k < n; ++k) paired[static_cast<std::size_t>(k)] = poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(k)])];
-    paired_products<Scalar>(lv, paired, ratio);  // the modes are distinct (checked above)
-    for (int i = 0; i < n; ++i) out.K(0, i) = ratio[static_cast<std::size_t>(i)] / b(i);
+    C* ratio = out.K.data();  // 1 x n: contiguous
+    paired_products<Scalar>(
+        lv, [&](int k) { return poles[static_cast<std::size_t>(pole_of_mode[static_cast<std::size_t>(k)])]; }, ratio);
+    for (int i = 0; i < n; ++i) out.K(0, i) = ratio[i] / b(i);  // the modes are distinct (checked above)
   }
   if (!out.K.allFinite()) {
     out.warning = "the modal gains overflow: the open-loop eigenvalues are too close for one input to separate them";
@@ -1194,7 +1263,17 @@ template <class Scalar>
 void times_two_vectors(Eigen::Index n, const Scalar* __restrict g, const Scalar* __restrict d0, const Scalar* __restrict d1,
                        Scalar* __restrict out0, Scalar* __restrict out1) {
   for (Eigen::Index i = 0; i < n; ++i) out0[i] = out1[i] = 0;
-  for (Eigen::Index l = 0; l < n; ++l) {
+  Eigen::Index l = 0;
+  for (; l + 2 <= n; l += 2) {  // two columns per pass: half the traffic of the accumulators
+    const Scalar* __restrict first = g + l * n;
+    const Scalar* __restrict second = first + n;
+    const Scalar a0 = d0[l], a1 = d0[l + 1], b0 = d1[l], b1 = d1[l + 1];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out0[i] += first[i] * a0 + second[i] * a1;
+      out1[i] += first[i] * b0 + second[i] * b1;
+    }
+  }
+  for (; l < n; ++l) {
     const Scalar* __restrict column = g + l * n;
     const Scalar a = d0[l], b = d1[l];
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -1208,7 +1287,17 @@ void times_two_vectors(Eigen::Index n, const Scalar* __restrict g, const Scalar*
 template <class Scalar>
 void subtract_rank_two(Eigen::Index n, Scalar* __restrict g, const Scalar* __restrict u0, const Scalar* __restrict u1,
                        const Scalar* __restrict r0, const Scalar* __restrict r1) {
-  for (Eigen::Index l = 0; l < n; ++l) {
+  Eigen::Index l = 0;
+  for (; l + 2 <= n; l += 2) {  // two columns per pass: u0, u1 loaded once for both
+    Scalar* __restrict first = g + l * n;
+    Scalar* __restrict second = first + n;
+    const Scalar a0 = r0[l], a1 = r0[l + 1], b0 = r1[l], b1 = r1[l + 1];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      first[i] -= u0[i] * a0 + u1[i] * b0;
+      second[i] -= u0[i] * a1 + u1[i] * b1;
+    }
+  }
+  for (; l < n; ++l) {
     Scalar* __restrict column = g + l * n;
     const Scalar a = r0[l], b = r1[l];
     for (Eigen::Index i = 0; i < n; ++i) column[i] -= u0[i] * a + u1[i] * b;
@@ -1279,11 +1368,11 @@ bool knv_conjugate_sweeps(const std::vector<EigenvectorSpace<Scalar>>& space, co
         for (int i = 0; i < n; ++i) w(i) = C(g(j, i), g(k, i));
       else
         for (int i = 0; i < n; ++i) w(i) = C(g(j, i), 0);
-      c.noalias() = sj.adjoint() * w;  // projection of the normal of the others
+      c.noalias() = sj.adjoint().lazyProduct(w);  // projection of the normal of the others
       const Scalar size = c.norm();
       if (!(size > Scalar(0)) || !detail::is_finite(size)) continue;
       c /= size;
-      z.noalias() = sj * c;
+      z.noalias() = sj.lazyProduct(c);
       // the new columns: Re z (and Im z for a pair); Delta = [du, dv] their change
       du = z.real() - y.col(j);
       if (k == j)
@@ -1341,8 +1430,11 @@ bool knv_conjugate_sweeps(const std::vector<EigenvectorSpace<Scalar>>& space, co
 /// Sherman-Morrison rank-one update per replacement (O(n^2), no QR per column), and |det X|
 /// (KNV's measure, maximised by each step) by the same update's scalar. Then K X = [c_1 ...],
 /// c_j = K x_j read off S_j's basis, is one linear solve. B square: `detail::place_square`.
-/// If A, B are real and the poles closed under conjugation, conjugate poles get conjugate
-/// eigenvectors, so K is real.
+/// If A, B are real (or A is a diagonal modal model whose conjugate modes have conjugate rows of
+/// B) and the poles are closed under conjugation, conjugate poles get conjugate eigenvectors, so
+/// K is real (in the modal case: real in real coordinates, column sigma(i) = conj column i); from
+/// 8 states on the sweeps then run in real arithmetic, a rank-two update per conjugate pair
+/// (`detail::knv_conjugate_sweeps`).
 ///
 /// \brief The state feedback u = -K x that puts the eigenvalues of A - B K at `poles`.
 /// \param a the n x n system matrix A (1/time)
