@@ -553,3 +553,28 @@ TEST_CASE("a diagonal A: -0 off the diagonal is still diagonal; a non-finite ent
   a(2, 2) = std::numeric_limits<double>::infinity();
   CHECK_THROWS_AS(place_poles<double>(a, b, poles), invalid_argument);
 }
+
+TEST_CASE("several inputs, real data, complex pairs: a dependent first start is retried, and K is real",
+          "[placement]") {
+  // Two double integrators (the rigid-body pairs of a two-link arm's modal model) driven by two
+  // inputs on their rate states: the start from one basis vector per pole is dependent here (an
+  // eigenvector and its conjugate parallel), which once ended in "no independent set". The
+  // placement must succeed; checked by an independent eigen-solve of A - B K (1e-10 relative:
+  // the closed loop is well conditioned, cond X ~ 10) and K must be real (conjugate eigenvectors).
+  Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(4, 4);
+  a(0, 1) = 1.0;
+  a(2, 3) = 1.0;
+  Eigen::MatrixXcd b(4, 2);
+  b << 0.0, 0.0, -1.15492, 2.94706, 0.0, 0.0, -0.477009, 0.164167;
+  const std::vector<complex> poles{{-1, 1}, {-1, -1}, {-2, 2}, {-2, -2}};
+  const auto placed = place_poles<double>(a, b, poles);
+  INFO(placed.warning);
+  REQUIRE(placed.status == Status::converged);
+  CHECK(placed.K.imag().cwiseAbs().maxCoeff() <= 1e-12 * placed.K.cwiseAbs().maxCoeff());
+  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> closed(a - b * placed.K);
+  for (const complex& p : poles) {
+    double nearest = 1e300;
+    for (int k = 0; k < 4; ++k) nearest = std::min(nearest, std::abs(closed.eigenvalues()(k) - p));
+    CHECK(nearest <= 1e-10 * std::abs(p));
+  }
+}

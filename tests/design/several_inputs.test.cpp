@@ -110,3 +110,24 @@ TEST_CASE("tip-deflection feedback: the targets are met, the spillover instabili
   }
   CHECK(checked);
 }
+
+TEST_CASE("two motors, complex target pairs: the real modal form gives real gains that place them",
+          "[design][several_inputs]") {
+  // Two damped pairs instead of four real poles: the placement on the real modal form must pick
+  // conjugate eigenvectors (a real K); checked as above against det(I + K G) of the open loop.
+  const Plant plant = two_link_arm();
+  DesignSpec spec;
+  spec.model_order = 4;
+  spec.targets = {{-0.3, 0.3}, {-0.5, 0.5}};
+  const auto result = design(plant, spec);
+  INFO(result.message);
+  REQUIRE(result.status == Status::converged);
+  CHECK(result.specification_met);
+  for (const auto& t : result.targets) {
+    const ComplexMatrix<double> g = transfer_function(plant, t);
+    const Eigen::MatrixXcd loop = Eigen::MatrixXcd::Identity(2, 2) + result.gains.cast<complex>() * g;
+    const double scale = 1.0 + result.gains.norm() * g.norm();
+    CHECK(std::abs(loop.determinant()) <= 1e-4 * scale * scale);
+  }
+  for (const auto& w : result.warnings) CHECK(w.find("imaginary part") == std::string::npos);
+}

@@ -1552,35 +1552,58 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
   }
   M x(n, n);
   std::vector<V> coefficient(static_cast<std::size_t>(n));  // x_j = basis_j * coefficient_j
-  for (int j = 0; j < n; ++j) {
-    if (follower(j)) continue;
-    const M& s = space[static_cast<std::size_t>(j)].basis;
-    V c = V::Zero(s.cols());
-    if (diagonal) c = s.row(mode_of_pole[static_cast<std::size_t>(j)]).adjoint();
-    if (!(c.norm() > Scalar(1e-8))) {
-      c.setZero();
-      c(j % s.cols()) = 1;
+  // generic: coefficients of no special structure (fixed phases and sizes), the second try when
+  // the first start is dependent. A basis vector per pole can be: with real data and a complex
+  // pair, x_j and its conjugate are parallel when that basis vector is real up to a phase.
+  const auto start = [&](bool generic) {
+    for (int j = 0; j < n; ++j) {
+      if (follower(j)) continue;
+      const M& s = space[static_cast<std::size_t>(j)].basis;
+      V c = V::Zero(s.cols());
+      if (generic) {
+        for (Eigen::Index k = 0; k < c.size(); ++k)
+          c(k) = std::polar(Scalar(1) + Scalar(k) / Scalar(4), Scalar(0.9) + Scalar(1.7) * Scalar(j) + Scalar(2.3) * Scalar(k));
+      } else {
+        if (diagonal) c = s.row(mode_of_pole[static_cast<std::size_t>(j)]).adjoint();
+        if (!(c.norm() > Scalar(1e-8))) {
+          c.setZero();
+          c(j % s.cols()) = 1;
+        }
+      }
+      c /= c.norm();
+      coefficient[static_cast<std::size_t>(j)] = c;
+      x.col(j) = s * c;
+      const int k = partner[static_cast<std::size_t>(j)];
+      if (k > j) {
+        coefficient[static_cast<std::size_t>(k)] = c.conjugate();
+        x.col(k) = x.col(j).conjugate();
+      }
     }
-    c /= c.norm();
-    coefficient[static_cast<std::size_t>(j)] = c;
-    x.col(j) = s * c;
-    const int k = partner[static_cast<std::size_t>(j)];
-    if (k > j) {
-      coefficient[static_cast<std::size_t>(k)] = c.conjugate();
-      x.col(k) = x.col(j).conjugate();
-    }
-  }
+  };
+  start(false);
   std::vector<Scalar> kappa;
   const char* const dependent_start = "no independent set of closed-loop eigenvectors to start from: the poles cannot be "
                                       "placed (uncontrollable model, or a pole repeated more often than there are inputs)";
   if (real_sweeps) {
-    if (!detail::knv_conjugate_sweeps<Scalar>(space, partner, sigma, options, coefficient, out.iterations, kappa)) {
+    const int iterations_before = out.iterations;
+    bool swept = detail::knv_conjugate_sweeps<Scalar>(space, partner, sigma, options, coefficient, out.iterations, kappa);
+    if (!swept) {
+      start(true);
+      out.iterations = iterations_before;
+      kappa.clear();
+      swept = detail::knv_conjugate_sweeps<Scalar>(space, partner, sigma, options, coefficient, out.iterations, kappa);
+    }
+    if (!swept) {
       out.warning = dependent_start;
       return out;
     }
     for (int j = 0; j < n; ++j) x.col(j) = space[static_cast<std::size_t>(j)].basis * coefficient[static_cast<std::size_t>(j)];
   } else {
     Eigen::PartialPivLU<M> lu(x);
+    if (!(lu.rcond() > NumericTraits<Scalar>::epsilon())) {
+      start(true);
+      lu.compute(x);
+    }
     if (!(lu.rcond() > NumericTraits<Scalar>::epsilon())) {
       out.warning = dependent_start;
       return out;
