@@ -328,41 +328,35 @@ int main(int argc, char** argv) {
     add("g_fig41_per_point", 1e3 * g_ms / n, "us");
   }
 
-  // ---- one design run, Table 4-1 case 2 (flexible: 5 iterations), from the shipped spec
-  {
-    const std::string path = std::string(FLEXARM_EXAMPLES_DIR) + "/specs/case2_flexible.json";
-    try {
-      const ArmSpec spec = load_spec(path);
-      Settings design_settings = settings;
-      design_settings.samples = std::max(3, settings.samples / 3);
-      DesignResult<double> result;
-      const double design_ms = 1e3 * median_seconds(design_settings, [&] {
-        result = design(spec.plant, *spec.design);
-        do_not_optimize(result);
-      });
-      add("design_case2", design_ms, "ms");
-      add("design_case2_iterations", static_cast<double>(result.iterations.size() - 1), "iterations");  // [0]: the start
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "flexarm_bench: design_case2 skipped: %s\n", e.what());
-    }
+  // ---- one design run of a shipped spec: time and iterations; returns the spec and result
+  const auto time_design = [&](const std::string& name, const std::string& file, DesignResult<double>& result) {
+    ArmSpec spec = load_spec(std::string(FLEXARM_EXAMPLES_DIR) + "/specs/" + file);
+    Settings design_settings = settings;
+    design_settings.samples = std::max(3, settings.samples / 3);
+    const double design_ms = 1e3 * median_seconds(design_settings, [&] {
+      result = design(spec.plant, *spec.design);
+      do_not_optimize(result);
+    });
+    add(name, design_ms, "ms");
+    add(name + "_iterations", static_cast<double>(result.iterations.size() - 1), "iterations");  // [0]: the start
+    return spec;
+  };
+
+  // ---- Table 4-1 case 2 (flexible: 5 iterations)
+  try {
+    DesignResult<double> result;
+    time_design("design_case2", "case2_flexible.json", result);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexarm_bench: design_case2 skipped: %s\n", e.what());
   }
 
   // ---- several inputs (issue 12): the shipped two-motor arm, whose gains cross the joints, so
   // every root search of its design runs on the bordered block determinant; one evaluation of
   // that determinant against the chain's compound characteristic at the same s
   {
-    const std::string path = std::string(FLEXARM_EXAMPLES_DIR) + "/specs/two_link_two_motors.json";
     try {
-      const ArmSpec spec = load_spec(path);
-      Settings design_settings = settings;
-      design_settings.samples = std::max(3, settings.samples / 3);
       DesignResult<double> result;
-      const double design_ms = 1e3 * median_seconds(design_settings, [&] {
-        result = design(spec.plant, *spec.design);
-        do_not_optimize(result);
-      });
-      add("design_two_link", design_ms, "ms");
-      add("design_two_link_iterations", static_cast<double>(result.iterations.size() - 1), "iterations");
+      const ArmSpec spec = time_design("design_two_link", "two_link_two_motors.json", result);
       const Plant closed = spec.plant.with_output_feedback(result.gains);
       const complex s0(-0.3, 2.0);
       const double bordered_us = 1e6 * median_seconds(settings, [&] {
