@@ -99,7 +99,7 @@ def test_analyze_agrees_with_cli(cli: Path, path: Path) -> None:
 def test_design_agrees_with_cli(cli: Path, path: Path) -> None:
     code, report, _ = run(cli, "design", str(path))
     spec, result = designed(path.stem)
-    assert code == (0 if result.status == fa.Status.converged else 1)
+    assert code == (0 if result.specification_met else 1)  # the exit status is the verdict's
     assert json.loads(fa.design_report_json(result, spec.name, spec.design)) == body(report)
 
     # independently of the report writer
