@@ -177,6 +177,8 @@ class BlockSystem {
     explicit Factorization(const BlockSystem& sys) : sys_(&sys), lu_(sys.banded()) {}
     /// First exactly zero pivot (A(s) singular to working precision), -1 if none.
     int first_zero_pivot() const { return lu_.first_zero_pivot(); }
+    /// det A(s), columns in chain order (BandedLU::determinant).
+    ScaledComplex<Scalar> determinant() const { return lu_.determinant(); }
     /// X with A X = B.
     template <class Derived>
     typename Derived::PlainObject solve(const Eigen::MatrixBase<Derived>& b) const {

@@ -21,7 +21,6 @@
 #include <limits>
 
 #include "flexarm/chain/characteristic.hpp"
-#include "flexarm/detail/banded_lu.hpp"
 #include "flexarm/detail/block_system.hpp"
 #include "flexarm/plant/plant.hpp"
 #include "flexarm/roots/search.hpp"
@@ -33,22 +32,28 @@ namespace detail {
 /// det(A(s) + B K C(s)) of the plant's block system, columns in chain order (banded()).
 template <class Scalar>
 ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
-  return BandedLU<Scalar>(block_system(plant, s).banded()).determinant();
+  return block_system(plant, s).factorize().determinant();
 }
 
-/// |e| / (max |A_ij| |A^-1 e|), e all ones: a lower estimate of sigma_min(A) / |A| from one step
-/// of inverse iteration, in [0, ~1], 0 where A is exactly singular. The residual of a root of
-/// the bordered determinant (it has no minors to compare with, as the compound form does).
+/// |e| / (max |A_ij| |A^-1 e|), e all ones, from a factorisation `lu` of `sys`: a lower estimate
+/// of sigma_min(A) / |A| from one step of inverse iteration, in [0, ~1], 0 where A is exactly
+/// singular. The residual of a root of the bordered determinant (it has no minors to compare
+/// with, as the compound form does).
 template <class Scalar>
-Scalar closed_loop_residual(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
+Scalar closed_loop_residual(const BlockSystem<Scalar>& sys, const typename BlockSystem<Scalar>::Factorization& lu) {
   using std::sqrt;
-  const auto sys = block_system(plant, s);
-  const auto lu = sys.factorize();
   if (lu.first_zero_pivot() >= 0) return Scalar(0);
   const typename BlockSystem<Scalar>::Vector x = lu.solve(BlockSystem<Scalar>::Vector::Ones(sys.size()));
   const Scalar size = sqrt(x.cwiseAbs2().maxCoeff());
   if (!(size < std::numeric_limits<Scalar>::infinity())) return Scalar(0);
   return Scalar(1) / (sys.max_abs_entry() * size);
+}
+
+/// The same at s, for the search's residual of each root.
+template <class Scalar>
+Scalar closed_loop_residual(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
+  const auto sys = block_system(plant, s);
+  return closed_loop_residual(sys, sys.factorize());
 }
 
 }  // namespace detail
@@ -65,7 +70,9 @@ Scalar closed_loop_residual(const BasicPlant<Scalar>& plant, const Complex<Scala
 template <class Scalar>
 CharacteristicValue<Scalar> characteristic(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
   if (!plant.has_output_feedback()) return characteristic(plant.chain(), s);
-  return {detail::closed_loop_determinant(plant, s), detail::closed_loop_residual(plant, s)};
+  const auto sys = detail::block_system(plant, s);
+  const auto lu = sys.factorize();  // one factorisation for the value and the residual
+  return {lu.determinant(), detail::closed_loop_residual(sys, lu)};
 }
 
 /// \brief The first N eigenvalues of the plant's closed loop by magnitude, certified by an
