@@ -6,7 +6,10 @@
 /// bindings/python/benchmark.py, which reads these figures by name); and of pole placement
 /// (issue 11): 40 modal states with one and two inputs, the paper's 2-state case, and the plain
 /// Ackermann formula on the same 40 states, each with its achieved error (eig(A - B K) against
-/// the request, relative, by an eigen-solve here).
+/// the request, relative, by an eigen-solve here); and of the exact time responses (issue 14):
+/// a 10 000-point step response of the case-2 design from 50 poles and the remainder (the pole
+/// expansion and the evaluation timed separately), and the exact G(j omega) of a three-joint arm
+/// at 10 000 frequencies, as evaluations per second on one core.
 ///
 /// Prints one figure per line, `name: value unit`, each the median over repeated samples (the
 /// repeat count is chosen so that a figure takes about 0.3 s; --quick: about 0.03 s, for CI
@@ -19,6 +22,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +30,7 @@
 #include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_loop.hpp"
 #include "flexarm/io/spec.hpp"
+#include "flexarm/response/time_response.hpp"
 #include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/search.hpp"
 
@@ -348,6 +353,86 @@ int main(int argc, char** argv) {
     time_design("design_case2", "case2_flexible.json", result);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "flexarm_bench: design_case2 skipped: %s\n", e.what());
+  }
+
+  // ---- exact time responses (issue 14): the case-2 design's closed loop (joint gains folded
+  // into the chain) with the joint angle, the joint rate, the tip deflection and the root
+  // bending moment as sensors, a unit torque step at the joint, 10 000 times over [0, 20] s;
+  // 50 poles (25 pairs) and the remainder to order 2. The expansion (root search + contours)
+  // and the evaluation on the grid are timed separately.
+  try {
+    const ArmSpec spec = load_spec(std::string(FLEXARM_EXAMPLES_DIR) + "/specs/case2_flexible.json");
+    const DesignResult<double> result = design(spec.plant, *spec.design);
+    if (!result.closed_loop) throw std::runtime_error("the design gave no closed loop: " + result.message);
+    const Chain& loop = *result.closed_loop;
+    const Plant plant(loop,
+                      {{SensorKind::joint_angle, 1, 0.0, "angle"},
+                       {SensorKind::joint_rate, 1, 0.0, "rate"},
+                       {SensorKind::deflection, 2, 0.5, "tip"},
+                       {SensorKind::moment, 0, 0.0, "root moment"}},
+                      {{ActuatorKind::joint_torque, 1, 0.0, "torque"}});
+    PoleExpansionOptions<double> options;
+    options.count = 50;
+    constexpr int n = 10000;
+    std::vector<double> times(n);
+    for (int k = 0; k < n; ++k) times[static_cast<std::size_t>(k)] = 20.0 * k / (n - 1);
+    Settings slow = settings;
+    slow.samples = std::max(3, settings.samples / 3);
+    PoleExpansion<double> expansion;
+    const double expansion_ms = 1e3 * median_seconds(slow, [&] {
+      expansion = pole_expansion(plant, options);
+      do_not_optimize(expansion);
+    });
+    const auto input = step_input<double>(0);
+    TimeResponse<double> response;
+    const double evaluation_ms = 1e3 * median_seconds(slow, [&] {
+      response = time_response(expansion, input, times);
+      do_not_optimize(response);
+    });
+    add("step_case2_50_poles_expansion", expansion_ms, "ms");
+    add("step_case2_50_poles_expansion_evaluations", expansion.evaluations, "evaluations");
+    add("step_case2_50_poles_poles_used", expansion.poles_used, "poles");
+    add("step_case2_50_poles_certified", expansion.certified ? 1 : 0, "bool");
+    add("step_case2_50_poles_10000_points", evaluation_ms, "ms");
+    add("step_case2_50_poles_per_point", 1e3 * evaluation_ms / n, "us");
+    add("step_case2_50_poles_angle_error_estimate", response.error_estimate(0), "rad");
+    // the static value is 1 / (k + kp) of the joint (t = 20 s is 27 time constants of the -1.36 pair)
+    const auto& j = loop.joint(1, "joint");
+    add("step_case2_50_poles_angle_final_over_static", response.outputs(0, n - 1) * (j.stiffness + j.position_gain), "x");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexarm_bench: step_case2_50_poles skipped: %s\n", e.what());
+  }
+
+  // ---- exact G(j omega) of a three-joint arm (issue 9): four 0.5 links, three actuated joints
+  // with kp = 2, kv = 1 (damped: no pole on the axis), the three angles and the tip deflection
+  // as sensors, the three torques as actuators (G is 4 x 3), 10 000 frequencies log-spaced in
+  // [0.01, 1000] rad/s; one core, evaluations of the whole matrix per second
+  {
+    const RotaryJoint joint{0.0, 0.0, 2.0, 1.0, true};
+    const Beam link{0.5, 1, 1};
+    const Chain arm({link, joint, link, joint, link, joint, link}, Boundary::clamped, Boundary::free);
+    const Plant plant(arm,
+                      {{SensorKind::joint_angle, 1, 0.0, "angle 1"},
+                       {SensorKind::joint_angle, 3, 0.0, "angle 2"},
+                       {SensorKind::joint_angle, 5, 0.0, "angle 3"},
+                       {SensorKind::deflection, 6, 0.5, "tip"}},
+                      {{ActuatorKind::joint_torque, 1, 0.0, "torque 1"},
+                       {ActuatorKind::joint_torque, 3, 0.0, "torque 2"},
+                       {ActuatorKind::joint_torque, 5, 0.0, "torque 3"}});
+    constexpr int n = 10000;
+    std::vector<complex> s(n);
+    for (int k = 0; k < n; ++k) s[static_cast<std::size_t>(k)] = complex(0.0, std::pow(10.0, -2.0 + 5.0 * k / (n - 1)));
+    Settings g_settings = settings;
+    g_settings.samples = std::max(3, settings.samples / 3);
+    const double g_ms = 1e3 * median_seconds(g_settings, [&] {
+      for (const complex& sk : s) {
+        const auto g = transfer_function(plant, sk);
+        do_not_optimize(g);
+      }
+    });
+    add("g_three_joint_10000_frequencies", g_ms, "ms");
+    add("g_three_joint_per_frequency", 1e3 * g_ms / n, "us");
+    add("g_three_joint_evaluations_per_second", n / (1e-3 * g_ms), "1/s");
   }
 
   // ---- several inputs (issue 12): the shipped two-motor arm, whose gains cross the joints, so

@@ -31,6 +31,7 @@ pybind11_add_module(_core MODULE
   bind_chain.cpp
   bind_roots.cpp
   bind_response.cpp
+  bind_time_response.cpp
   bind_modes.cpp
   bind_modal.cpp
   bind_control.cpp

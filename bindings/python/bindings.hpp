@@ -38,6 +38,7 @@ void bind_elements(py::module_& m);   // Beam, RotaryJoint, PointMass, ...
 void bind_chain(py::module_& m);      // Chain, characteristic, chain_transfer_matrix, ...
 void bind_roots(py::module_& m);      // RootSearchOptions, RootSet, find_eigenvalues
 void bind_response(py::module_& m);   // Sensor, Actuator, transfer_function
+void bind_time_response(py::module_& m);  // InputSignal, PoleExpansion, time_response, release_response
 void bind_modes(py::module_& m);      // ModeShape, mode_shape, mode_outputs
 void bind_modal(py::module_& m);      // FitOptions, ModalModel, build_modal_model
 void bind_control(py::module_& m);    // PolePlacement, place_poles

@@ -29,6 +29,7 @@ non-convergence is a ``Status`` on the result, never an exception.
   bind_chain(m);
   bind_roots(m);
   bind_response(m);
+  bind_time_response(m);
   bind_modes(m);
   bind_modal(m);
   bind_control(m);

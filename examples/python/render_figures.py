@@ -8,9 +8,13 @@ Table 4-1 (stiff, flexible, floppy):
   fig4_5_modes_flexible.png              Fig. 4-5: ... with the flexible design
   fig4_6_modes_floppy.png                Fig. 4-6: ... with the floppy design
   bode_<case>.png                        exact G(jw) of the closed loop vs its modal model
+  step_<case>.png                        exact step response of the closed loop (joint angle, tip
+                                         deflection, root moment, torque) with its step summary
+  deflection_<case>.png                  the arm's deflected shape at eight instants after the step
+  deflection_<case>.gif                  the same as an animation
 
 usage: python examples/python/render_figures.py [--out DIR] [--specs DIR]
-Needs pyflexarm (pip install .) and matplotlib.
+Needs pyflexarm (pip install .) and matplotlib (with Pillow for the GIFs).
 """
 
 from __future__ import annotations
@@ -76,6 +80,15 @@ def main(argv: list[str] | None = None) -> int:
         fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7.0, 6.0), layout="constrained")
         plot.bode(loop, spec.sensors, spec.actuators, [dominant, eight], axes=tuple(axes), title=f"{label} case")
         save(fig, args.out / f"bode_{CASES[label]}.png")
+
+        # the exact closed-loop responses to a 1 rad step of the joint's reference angle
+        # (u = kp (r - theta) - kv theta'): certified poles + exact remainder (issue 14)
+        axes = plot.step_response(loop, title=f"{label} case")
+        save(axes[0].figure, args.out / f"step_{CASES[label]}.png")
+        axes = plot.deflection_strip(loop, title=f"{label} case")
+        save(axes[0].figure, args.out / f"deflection_{CASES[label]}.png")
+        path = plot.deflection_animation(loop, str(args.out / f"deflection_{CASES[label]}.gif"), title=label)
+        print(f"wrote {path}")
     return 0
 
 

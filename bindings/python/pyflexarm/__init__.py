@@ -27,6 +27,11 @@ Studies at scale: ``pyflexarm.sweep`` runs ``analyze``, ``design`` or a fixed-ga
 check over a grid or random samples of spec numbers (JSON pointers), in-process or on any
 ``concurrent.futures.Executor`` (Dask too); ``pyflexarm.robustness`` judges a design's gains
 over the payload and parameter ranges of the spec's "robustness" object.
+
+Responses (``pyflexarm.response``, issue 14): ``step_response``, ``impulse_response`` and
+``initial_response`` give the exact y(t) of a closed loop from its certified poles, exact
+residues and the exact quasi-static remainder; ``frequency_response`` the exact G(j omega);
+``to_statespace`` a modal model's real block form (or a python-control ``StateSpace``).
 """
 
 from __future__ import annotations
@@ -45,6 +50,8 @@ __all__ = sorted(
     + ["load_spec", "spec_from_dict", "load_sizing_spec", "sizing_spec_from_dict", "plot"]
     + ["sweep", "Study", "Grid", "Samples", "Uniform", "Normal", "LogUniform", "SweepRecord", "SweepResult"]
     + ["robustness", "RobustnessReport"]
+    + ["response", "step_response", "impulse_response", "initial_response", "frequency_response", "to_statespace"]
+    + ["step_summary", "StepSummary", "sensors_along"]
 )
 
 
@@ -181,6 +188,17 @@ def sizing_spec_from_dict(spec: Mapping[str, Any], origin: str = "dict") -> Sizi
     return _core.parse_sizing_spec(_json_text(spec), origin)
 
 
+from . import response  # noqa: E402
+from .response import (  # noqa: E402
+    StepSummary,
+    frequency_response,
+    impulse_response,
+    initial_response,
+    sensors_along,
+    step_response,
+    step_summary,
+    to_statespace,
+)
 from .robustness import RobustnessReport, robustness  # noqa: E402  (after the helpers they use)
 from .sweep import Grid, LogUniform, Normal, Samples, Study, SweepRecord, SweepResult, Uniform, sweep  # noqa: E402
 

@@ -9,6 +9,12 @@
   stiffness-limited arm against arm length, one curve per material and payload.
 - `robustness_locus`: a root-locus style picture of a robustness run: the dominant poles of the
   fixed-gain closed loop as the payload (or another scanned parameter) moves over its range.
+- `step_response`: the exact step response of a closed loop (joint angle, tip deflection, root
+  bending moment, joint torque) with its step summary marked (rise time, overshoot, settling
+  time, peaks), from `pyflexarm.step_response` (certified poles + exact remainder).
+- `deflection_strip`: the arm's deflected shape w(z) at a row of instants after the step (the
+  exact time responses of deflection sensors along every beam); `deflection_animation` writes
+  the same as a GIF.
 
 Every function draws into given axes or new ones and returns them; nothing is shown or saved
 (call ``fig.savefig``). matplotlib is imported when a function is called, so importing this
@@ -17,6 +23,7 @@ module never fails.
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
@@ -26,7 +33,17 @@ from . import _core
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["bode", "modes", "mode_shapes", "pole_convergence", "robustness_locus", "speed_penalty"]
+__all__ = [
+    "bode",
+    "deflection_animation",
+    "deflection_strip",
+    "mode_shapes",
+    "modes",
+    "pole_convergence",
+    "robustness_locus",
+    "speed_penalty",
+    "step_response",
+]
 
 
 def _pyplot() -> Any:
@@ -378,3 +395,303 @@ def _scan_chain(report: Any, scan: _core.RobustnessScan, u: float) -> _core.Chai
         value = p.high if u == 1.0 else p.low + u * (p.high - p.low)
         chain = _core.with_element_parameter(chain, p.element, p.field, value)
     return chain
+
+
+# --- time responses (issue 14) ----------------------------------------------------------------
+
+
+def _actuated_joint(chain: _core.Chain, joint: int | None) -> int:
+    if joint is not None:
+        chain.joint(joint)  # ValueError naming "joint" unless it is a rotary joint
+        return joint
+    for index, element in enumerate(chain.elements()):
+        if isinstance(element, _core.RotaryJoint) and element.actuated:
+            return index
+    raise _core.InvalidArgument("joint: the chain has no actuated rotary joint")
+
+
+def _beams(chain: _core.Chain) -> list[int]:
+    return [i for i, e in enumerate(chain.elements()) if isinstance(e, _core.Beam)]
+
+
+def _input_text(amplitude: float, command: str, duration: float) -> str:
+    what = {
+        "torque": f"joint torque {amplitude:g}",
+        "position_reference": f"joint reference angle r = {amplitude:g} rad (u = kp (r − θ) − kv θ')",
+        "reference": f"joint reference angle r = {amplitude:g} rad (u = kp (r − θ) + kv (r' − θ'))",
+    }.get(command, command)
+    return f"{'quintic move' if duration > 0 else 'step'} of the {what}" + (f" over {duration:g} s" if duration > 0 else "")
+
+
+def step_response(
+    chain: _core.Chain,
+    joint: int | None = None,
+    *,
+    t: np.ndarray | None = None,
+    amplitude: float = 1.0,
+    command: str = "position_reference",
+    duration: float = 0.0,
+    poles: int = 40,
+    axes: Sequence[Axes] | None = None,
+    title: str | None = None,
+    summary: bool = True,
+) -> list[Axes]:
+    """The exact step response of a closed loop: joint angle, tip deflection, root moment, torque.
+
+    The plant is `chain` (with its joint gains kp, kv: e.g. ``DesignResult.closed_loop``) with
+    the joint's angle and rate, the deflection at the end of the last beam and the bending
+    moment at the start of the first beam as sensors, and the joint torque as the input. The
+    response is `pyflexarm.step_response` (certified poles + exact remainder); the torque is the
+    motor's, ``u(t) - kp theta - kv theta'`` (u the command's added torque; the impulse ``kv r``
+    at t = 0 of ``command="reference"`` is not drawn).
+
+    Parameters
+    ----------
+    chain : Chain
+        The closed loop (joint gains in the chain).
+    joint : int, optional
+        Element index of the joint (default: the first actuated rotary joint).
+    t : array_like, optional
+        Times (time; default: 8 time constants of the dominant mode, 1001 points).
+    amplitude : float, optional
+        Size of the step (rad for a reference, torque otherwise; default 1).
+    command : str, optional
+        "position_reference" (default): a step of the joint's reference angle r in
+        ``u = kp (r - theta) - kv theta'`` (a commanded move, derivative on the measurement);
+        "reference": ``u = kp (r - theta) + kv (r' - theta')`` (a step then holds the impulse
+        ``kv r`` at t = 0, whose collocated response converges slowly in N); "torque": a torque
+        step at the joint (see `pyflexarm.step_response`).
+    duration : float, optional
+        0 (default): a step; > 0: the smooth quintic move over [0, duration] (time).
+    poles : int, optional
+        N, the poles used (default 40).
+    axes : sequence of 4 Axes, optional
+        Where to draw (default: a new 2 x 2 figure).
+    title : str, optional
+        Figure title (the input is named after it).
+    summary : bool, optional
+        Mark the step summary (default True): on the angle the final value (exact, G(0)) with its
+        2 % band, the 10-90 % rise time, the overshoot and the settling time; on the others the
+        peak |value|.
+
+    Returns
+    -------
+    list of matplotlib.axes.Axes
+        Angle (rad), tip deflection (length), root moment (force x length), torque, over time.
+    """
+    from . import response as r
+
+    joint = _actuated_joint(chain, joint)
+    beams = _beams(chain)
+    if not beams:
+        raise _core.InvalidArgument("chain: has no beam (no tip deflection or root moment to draw)")
+    last = chain.element(beams[-1])
+    sensors = [
+        _core.Sensor("joint_angle", joint, name="angle"),
+        _core.Sensor("joint_rate", joint, name="rate"),
+        _core.Sensor("deflection", beams[-1], float(last.length), name="tip"),
+        _core.Sensor("moment", beams[0], 0.0, name="root moment"),
+    ]
+    plant = _core.Plant(chain, sensors, [_core.Actuator("joint_torque", joint)])
+    expansion = _core.pole_expansion(plant, count=poles)
+    signal = r.command_input(plant, 0, amplitude, command, duration)
+    y = r.step_response(plant, 0, t, amplitude=amplitude, command=command, duration=duration, expansion=expansion)
+    times = y.times
+    gains = chain.joint(joint)
+    u = signal.value(times)
+    torque = u - gains.position_gain * y.outputs[0] - gains.velocity_gain * y.outputs[1]
+    g0 = expansion.static_gain().real[:, 0]
+    u_final = float(signal.value(np.array([times[-1] + 1.0 + (duration or 0.0)]))[0])
+    finals = [g0[0] * u_final, g0[2] * u_final, g0[3] * u_final,
+              u_final - gains.position_gain * g0[0] * u_final]
+    if axes is None:
+        fig, grid = _pyplot().subplots(2, 2, sharex=True, figsize=(10.0, 6.5), layout="constrained")
+        axes = list(grid.ravel())
+        fig.suptitle((f"{title}: " if title else "") + _input_text(amplitude, command, duration), fontsize="medium")
+    axes = list(axes)
+    curves = [
+        (y.outputs[0], "θ", "joint angle θ (rad)", y.error_estimate[0]),
+        (y.outputs[2], "w", f"tip deflection w (element {beams[-1]} end)", y.error_estimate[2]),
+        (y.outputs[3], "M", f"root bending moment M (element {beams[0]} start)", y.error_estimate[3]),
+        (torque, "τ", "motor torque τ = u − kp θ − kv θ'", gains.position_gain * y.error_estimate[0]
+         + gains.velocity_gain * y.error_estimate[1]),
+    ]
+    for k, (ax, (values, short, label, err), final) in enumerate(zip(axes, curves, finals)):
+        ax.plot(times, values, color=f"C{k}", label=f"exact ({y.poles_used} poles + remainder; est. error {err:.1e})")
+        ax.set_ylabel(label, fontsize="small")
+        ax.axhline(0.0, color="0.7", linewidth=0.5)
+        if summary:
+            kk = int(np.argmax(np.abs(values)))
+            ax.plot([times[kk]], [values[kk]], "v", color="k", markersize=6,
+                    label=f"peak |{short}| = {abs(values[kk]):.4g} at t = {times[kk]:.3g}")
+            if k == 0 and final != 0:
+                s = r.step_summary(times, values, final)
+                ax.axhline(final, color="0.3", linestyle="--", linewidth=0.8, label=f"final G(0): {final:.6g}")
+                ax.axhspan(final * 0.98, final * 1.02, color="0.85", zorder=0, label="±2 % band")
+                t10 = times[np.argmax(values / final >= 0.1)]
+                t90 = times[np.argmax(values / final >= 0.9)]
+                ax.axvspan(t10, t90, color="C2", alpha=0.15, label=f"rise 10–90 %: {s.rise_time:.3g} s")
+                if math.isfinite(s.settling_time):
+                    ax.axvline(s.settling_time, color="C3", linestyle=":", label=f"settling (2 %): {s.settling_time:.3g} s")
+                ax.set_title(f"overshoot {100 * s.overshoot:.2f} %", fontsize="small")
+        ax.legend(fontsize="x-small", loc="best")
+    for ax in axes[-2:]:
+        ax.set_xlabel("time t (s)")
+    return axes
+
+
+def _shapes(
+    chain: _core.Chain,
+    joint: int | None,
+    times: np.ndarray | None,
+    amplitude: float,
+    command: str,
+    duration: float,
+    points_per_beam: int,
+    poles: int,
+    snapshots: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(times, z, element of each z, w[z, t], static w[z]) of deflection sensors along the arm."""
+    from . import response as r
+
+    joint = _actuated_joint(chain, joint)
+    sensors, z = r.sensors_along(chain, points_per_beam)
+    plant = _core.Plant(chain, sensors, [_core.Actuator("joint_torque", joint)])
+    expansion = _core.pole_expansion(plant, count=poles)
+    if times is None:
+        horizon = r.default_times(expansion)[-1]
+        times = np.linspace(0.0, 0.6 * horizon, snapshots)
+    y = r.step_response(plant, 0, times, amplitude=amplitude, command=command, duration=duration, expansion=expansion)
+    signal = r.command_input(plant, 0, amplitude, command, duration)
+    u_final = float(signal.value(np.array([float(np.max(times)) + 1.0 + duration]))[0])
+    static = expansion.static_gain().real[:, 0] * u_final
+    element = np.array([s.element for s in sensors])
+    return np.asarray(times, dtype=float), z, element, y.outputs, static
+
+
+def deflection_strip(
+    chain: _core.Chain,
+    joint: int | None = None,
+    *,
+    times: np.ndarray | None = None,
+    snapshots: int = 8,
+    amplitude: float = 1.0,
+    command: str = "position_reference",
+    duration: float = 0.0,
+    points_per_beam: int = 11,
+    poles: int = 40,
+    title: str | None = None,
+) -> list[Axes]:
+    """The arm's deflected shape w(z) at a row of instants after a step (a strip of panels).
+
+    Each panel is the deflection at `points_per_beam` points of every beam (deflection sensors,
+    their exact time responses: `pyflexarm.step_response`), with the final static shape dashed.
+
+    Parameters
+    ----------
+    chain : Chain
+        The closed loop (joint gains in the chain), e.g. ``DesignResult.closed_loop``.
+    joint : int, optional
+        The actuated joint (default: the first).
+    times : array_like, optional
+        The instants (time; default `snapshots` instants over 0.6 of `default_times`' horizon).
+    snapshots : int, optional
+        Panels when `times` is not given (default 8).
+    amplitude, command, duration, poles
+        The input, as for `step_response`.
+    points_per_beam : int, optional
+        Sensors per beam (default 11).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    list of matplotlib.axes.Axes
+        One per instant: z (length) against w (length), the same limits in all.
+    """
+    t, z, element, w, static = _shapes(chain, joint, times, amplitude, command, duration, points_per_beam, poles, snapshots)
+    fig, grid = _pyplot().subplots(1, len(t), sharey=True, figsize=(1.6 * len(t) + 1.0, 3.0), layout="constrained")
+    axes = list(np.atleast_1d(grid))
+    breaks = np.flatnonzero(np.diff(element)) + 1
+    for k, ax in enumerate(axes):
+        for zs, ws, st in zip(np.split(z, breaks), np.split(w[:, k], breaks), np.split(static, breaks)):
+            ax.plot(zs, ws, color="C0", linewidth=1.8)
+            ax.plot(zs, st, color="0.5", linestyle="--", linewidth=0.8)
+        ax.axhline(0.0, color="0.8", linewidth=0.5)
+        ax.set_title(f"t = {t[k]:.3g} s", fontsize="small")
+        ax.set_xlabel("z", fontsize="small")
+        ax.tick_params(labelsize="x-small")
+    axes[0].set_ylabel("deflection w (dashed: final)", fontsize="small")
+    fig.suptitle((f"{title}: " if title else "") + "deflected shape after a " + _input_text(amplitude, command, duration),
+                 fontsize="medium")
+    return axes
+
+
+def deflection_animation(
+    chain: _core.Chain,
+    path: str,
+    joint: int | None = None,
+    *,
+    frames: int = 60,
+    horizon: float | None = None,
+    amplitude: float = 1.0,
+    command: str = "position_reference",
+    duration: float = 0.0,
+    points_per_beam: int = 11,
+    poles: int = 40,
+    fps: int = 15,
+    title: str | None = None,
+) -> str:
+    """The deflected shape w(z, t) after a step as an animated GIF (matplotlib + Pillow).
+
+    Parameters
+    ----------
+    chain : Chain
+        The closed loop (joint gains in the chain).
+    path : str
+        The GIF file to write.
+    joint : int, optional
+        The actuated joint (default: the first).
+    frames : int, optional
+        Frames, evenly spaced in time over [0, horizon] (default 60).
+    horizon : float, optional
+        Last instant (time; default 0.6 of `default_times`' horizon).
+    amplitude, command, duration, points_per_beam, poles
+        As for `deflection_strip`.
+    fps : int, optional
+        Frames per second of the GIF (default 15).
+    title : str, optional
+        Title.
+
+    Returns
+    -------
+    str
+        The path written.
+    """
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    times = None if horizon is None else np.linspace(0.0, horizon, frames)
+    t, z, element, w, static = _shapes(chain, joint, times, amplitude, command, duration, points_per_beam, poles, frames)
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(5.0, 3.2), layout="constrained")
+    breaks = np.flatnonzero(np.diff(element)) + 1
+    pieces = list(zip(np.split(z, breaks), np.split(np.arange(z.size), breaks)))
+    lines = [ax.plot(zs, w[idx, 0], color="C0", linewidth=2)[0] for zs, idx in pieces]
+    for zs, idx in pieces:
+        ax.plot(zs, static[idx], color="0.5", linestyle="--", linewidth=0.8)
+    low, high = float(min(w.min(), static.min())), float(max(w.max(), static.max()))
+    pad = 0.05 * (high - low or 1.0)
+    ax.set_ylim(low - pad, high + pad)
+    ax.set_xlabel("z")
+    ax.set_ylabel("deflection w (dashed: final)")
+    label = ax.set_title("")
+
+    def draw(k: int) -> list[Any]:
+        for line, (_, idx) in zip(lines, pieces):
+            line.set_ydata(w[idx, k])
+        label.set_text((f"{title}: " if title else "") + f"t = {t[k]:.3g} s")
+        return [*lines, label]
+
+    FuncAnimation(fig, draw, frames=len(t), blit=False).save(path, writer=PillowWriter(fps=fps))
+    plt.close(fig)
+    return path
