@@ -84,8 +84,76 @@ def test_example_script_renders_every_figure(tmp_path: Path) -> None:
         "bode_case2_flexible.png",
         "bode_case3_floppy.png",
     ]
+    # issue 14: the exact step response, the deflected shape (strip and GIF) of each case
+    for case in ("case1_stiff", "case2_flexible", "case3_floppy"):
+        expected += [f"step_{case}.png", f"deflection_{case}.png"]
     for name in expected:
         assert (tmp_path / name).stat().st_size > 1000, name
+    for name in expected[-6:]:
+        assert_not_blank(tmp_path / name)
+    for case in ("case1_stiff", "case2_flexible", "case3_floppy"):
+        assert_animated(tmp_path / f"deflection_{case}.gif")
+
+
+def assert_not_blank(path: Path) -> None:
+    """A drawn figure, not an empty canvas: its pixels vary (a white page has variance 0; the
+    axes frame alone gives ~1e-3 of the [0, 1] scale, curves and text well above 5e-3)."""
+    import matplotlib.image
+
+    pixels = matplotlib.image.imread(str(path))[..., :3]
+    assert float(np.var(pixels)) > 5e-3, path.name
+    # and a curve is there: coloured pixels (not grey, white or black), which the frames and
+    # the text never give; a thin curve over a panel is ~0.5 % of the pixels
+    coloured = np.ptp(pixels, axis=-1) > 0.2
+    assert coloured.mean() > 0.002, path.name
+
+
+def assert_animated(path: Path) -> None:
+    """A GIF of several distinct frames."""
+    from PIL import Image, ImageSequence
+
+    assert path.stat().st_size > 10000, path.name
+    with Image.open(path) as image:
+        frames = [np.asarray(f.convert("L"), dtype=float) for f in ImageSequence.Iterator(image)]
+    assert len(frames) >= 10, path.name
+    assert np.var(frames[0]) > 10  # 0..255 scale: a drawn frame
+    assert np.abs(frames[-1] - frames[1]).mean() > 0.1  # the arm moves between frames
+
+
+def test_step_response_and_deflected_shape_draw_the_exact_responses(tmp_path: Path) -> None:
+    spec, result = designed("case2_flexible")
+    loop = result.closed_loop
+    axes = plot.step_response(loop, title="flexible")
+    assert len(axes) == 4
+    t, angle = axes[0].get_lines()[0].get_data()
+    # the drawn angle is pyflexarm.step_response of the same plant and command (same code path;
+    # to rounding) and ends at the commanded angle kp / (k + kp) (the lightly damped modes
+    # still ring at t = 5.9 s: within 2 %)
+    joint = loop.joint(1)
+    plant = fa.Plant(loop, [fa.Sensor("joint_angle", 1)], [fa.Actuator("joint_torque", 1)])
+    y = fa.step_response(plant, 0, t, command="position_reference")
+    np.testing.assert_allclose(angle, y.outputs[0], rtol=1e-10, atol=1e-12)
+    assert angle[-1] == pytest.approx(joint.position_gain / (joint.stiffness + joint.position_gain), rel=2e-2)
+    # the torque panel is u - kp theta - kv theta': kp at t = 0+ ... 0 at the end (the spring
+    # k = 1e-6 holds nothing); checked where it has settled
+    _, torque = axes[3].get_lines()[0].get_data()
+    assert abs(torque[-1]) < 1e-2 * joint.position_gain
+    axes[0].figure.savefig(tmp_path / "step.png", dpi=80)
+    axes = plot.deflection_strip(loop, snapshots=5, title="flexible")
+    assert len(axes) == 5
+    # the last panel's tip (the outer link's end) against the tip deflection sensor's response
+    solid = [line for line in axes[-1].get_lines() if line.get_linestyle() == "-" and line.get_linewidth() == 1.8]
+    z, w = solid[-1].get_data()  # the outer beam's shape (the dashed lines are the static one)
+    tip = fa.Plant(loop, [fa.Sensor("deflection", 2, 0.5)], [fa.Actuator("joint_torque", 1)])
+    t_last = float(axes[-1].get_title().split("= ")[1].split(" s")[0])
+    assert z[-1] == pytest.approx(1.0)
+    assert w[-1] == pytest.approx(fa.step_response(tip, 0, [t_last], command="position_reference").outputs[0, 0], rel=1e-3)
+    axes[0].figure.savefig(tmp_path / "strip.png", dpi=80)
+    gif = plot.deflection_animation(loop, str(tmp_path / "shape.gif"), frames=12)
+    for name in ("step.png", "strip.png"):
+        assert_not_blank(tmp_path / name)
+    assert_animated(Path(gif))
+    plt.close("all")
 
 
 def test_modes_give_a_rigid_body_motion_once() -> None:

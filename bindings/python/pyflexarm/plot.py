@@ -517,7 +517,10 @@ def step_response(
          + gains.velocity_gain * y.error_estimate[1]),
     ]
     for k, (ax, (values, short, label, err), final) in enumerate(zip(axes, curves, finals)):
-        ax.plot(times, values, color=f"C{k}", label=f"exact ({y.poles_used} poles + remainder; est. error {err:.1e})")
+        # the torque's estimate takes the rate's, which counts the rate's feedthrough 1 / kv at
+        # t = 0+ (G_rate(inf) != 0) as ringing: pessimistic
+        note = ", pessimistic" if k == 3 else ""
+        ax.plot(times, values, color=f"C{k}", label=f"exact ({y.poles_used} poles + remainder; est. error {err:.1e}{note})")
         ax.set_ylabel(label, fontsize="small")
         ax.axhline(0.0, color="0.7", linewidth=0.5)
         if summary:
