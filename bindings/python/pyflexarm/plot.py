@@ -486,6 +486,7 @@ def step_response(
     if not beams:
         raise _core.InvalidArgument("chain: has no beam (no tip deflection or root moment to draw)")
     last = chain.element(beams[-1])
+    assert isinstance(last, _core.Beam)
     sensors = [
         _core.Sensor("joint_angle", joint, name="angle"),
         _core.Sensor("joint_rate", joint, name="rate"),
