@@ -78,15 +78,14 @@ def test_smooth_and_ramp_inputs_reach_their_closed_forms() -> None:
     plant = oscillator()
     e = fa.pole_expansion(plant, count=2)
     t = np.linspace(0.0, 20.0, 801)
-    # a ramp u = 0.3 t: theta = 0.3 (t - c/k ... ) = 0.3 x int_0^t step(tau) dtau; by the
-    # trapezoid rule on a fine grid of the closed-form step (error ~ h^2 / 12 max|theta''| < 1e-7)
+    # a ramp u = 0.3 t: theta = 0.3 x int_0^t step(tau) dtau, by the trapezoid rule on a fine
+    # grid (h = 2.5e-4) of the closed-form step (error ~ t h^2 / 12 max|step''| < 1e-7)
     ramp = fa.time_response(e, fa.ramp_input(0, 0.3), t)
     fine = np.linspace(0.0, 20.0, 80001)
     integral = np.concatenate([[0.0], np.cumsum((step_truth(fine[1:]) + step_truth(fine[:-1])) / 2 * np.diff(fine))])
     np.testing.assert_allclose(ramp.outputs[0], 0.3 * integral[::100], rtol=0, atol=1e-7)
-    # a quintic move to 2 over 3 s: the static value 2 / k once it has ended, up to the ringing
-    # the move leaves, which the exact solution keeps: compare with the step's closed form by
-    # the convolution of step_truth' = impulse with u (trapezoid rule, error < 1e-7)
+    # a quintic move to 2 over 3 s: theta = int_0^t u'(tau) step(t - tau) dtau (Duhamel, u(0) = 0)
+    # with the closed-form step, by the trapezoid rule on the fine grid (error < 1e-7)
     smooth = fa.time_response(e, fa.smooth_step_input(0, 2.0, 3.0), t)
     x = np.clip(fine / 3.0, 0, 1)
     du = 2.0 * 30 * x**2 * (1 - x) ** 2 / 3.0  # u'(t) of the quintic

@@ -563,8 +563,13 @@ def _shapes(
     plant = _core.Plant(chain, sensors, [_core.Actuator("joint_torque", joint)])
     expansion = _core.pole_expansion(plant, count=poles)
     if times is None:
-        horizon = r.default_times(expansion)[-1]
-        times = np.linspace(0.0, 0.6 * horizon, snapshots)
+        # 0.6 of the horizon, at most 1.25 periods of the dominant mode (where the arm moves)
+        horizon = 0.6 * r.default_times(expansion)[-1]
+        values = expansion.poles()
+        first = values[values != 0][np.argmin(np.abs(values[values != 0]))] if np.any(values != 0) else 0j
+        if first.imag != 0:
+            horizon = min(horizon, 1.25 * 2 * math.pi / abs(first.imag))
+        times = np.linspace(0.0, horizon, snapshots)
     y = r.step_response(plant, 0, times, amplitude=amplitude, command=command, duration=duration, expansion=expansion)
     signal = r.command_input(plant, 0, amplitude, command, duration)
     u_final = float(signal.value(np.array([float(np.max(times)) + 1.0 + duration]))[0])
@@ -598,7 +603,8 @@ def deflection_strip(
     joint : int, optional
         The actuated joint (default: the first).
     times : array_like, optional
-        The instants (time; default `snapshots` instants over 0.6 of `default_times`' horizon).
+        The instants (time; default `snapshots` instants over 0.6 of `default_times`' horizon
+        or 1.25 periods of the dominant mode, whichever is shorter).
     snapshots : int, optional
         Panels when `times` is not given (default 8).
     amplitude, command, duration, poles
@@ -659,7 +665,7 @@ def deflection_animation(
     frames : int, optional
         Frames, evenly spaced in time over [0, horizon] (default 60).
     horizon : float, optional
-        Last instant (time; default 0.6 of `default_times`' horizon).
+        Last instant (time; default as for `deflection_strip`).
     amplitude, command, duration, points_per_beam, poles
         As for `deflection_strip`.
     fps : int, optional
