@@ -14,6 +14,12 @@ with --json one JSON object ``{"name": {"value": v, "unit": "u"}, ...}`` like fl
   search_fig41_10*      the eigenvalue search of flexarm_bench (10 modes), Python and C++
   design_*              one design run (Table 4-1, case 2), from Python, in C++ (flexarm_bench,
                         in process) and by the CLI process
+  step_case2_50_poles_* pyflexarm.step_response of the case-2 design (joint angle and rate, tip
+                        deflection, root moment; a torque step, 10 000 times over [0, 20] s) from
+                        50 poles and the remainder: the expansion and the evaluation, from Python
+                        and flexarm_bench's C++ figures (issue 14)
+  g_three_joint_*       pyflexarm.frequency_response of a three-joint arm (4 x 3 G) at 10 000
+                        frequencies: evaluations per second, Python and C++ (issue 14)
   sweep_*               pyflexarm.sweep: the fixed-gain closed-loop check of the Table 4-2 arm
                         (case 2's designed gains) over --sweep-points payloads (default 10 000,
                         --quick 200) in-process, on a ProcessPoolExecutor and on a Dask
@@ -242,6 +248,38 @@ def main(argv: list[str] | None = None) -> int:
             # the process: start-up, spec parsing, the same loop, the JSON report
             add("design_case2_cli_process", 1e3 * cli_design, "ms")
             add("design_case2_python_to_cli", py_design / cli_design, "x")
+
+    # ---- exact time and frequency responses (issue 14), the work of flexarm_bench's lines
+    if spec_file.exists():
+        result = fa.design(spec.chain, spec.sensors, spec.actuators, spec.design)
+        loop_plant = fa.Plant(
+            result.closed_loop,
+            [fa.Sensor("joint_angle", 1), fa.Sensor("joint_rate", 1), fa.Sensor("deflection", 2, 0.5),
+             fa.Sensor("moment", 0, 0.0)],
+            [fa.Actuator("joint_torque", 1)],
+        )
+        times = np.linspace(0.0, 20.0, 10_000)
+        slow = max(3, samples // 2)
+        expansion_s = median_seconds(lambda: fa.pole_expansion(loop_plant, count=50), slow, min_seconds)
+        expansion = fa.pole_expansion(loop_plant, count=50)
+        evaluation_s = median_seconds(lambda: fa.step_response(loop_plant, 0, times, expansion=expansion), slow, min_seconds)
+        add("step_case2_50_poles_expansion_python", 1e3 * expansion_s, "ms")
+        add("step_case2_50_poles_10000_points_python", 1e3 * evaluation_s, "ms")
+        for name, value in (("expansion", expansion_s), ("10000_points", evaluation_s)):
+            if f"step_case2_50_poles_{name}" in cpp:
+                add(f"step_case2_50_poles_{name}_python_to_cpp", 1e3 * value / cpp[f"step_case2_50_poles_{name}"]["value"], "x")
+    link, joint = fa.Beam(0.5, 1, 1), fa.RotaryJoint(0.0, 0.0, 2.0, 1.0, True)
+    three = fa.Plant(
+        fa.Chain([link, joint, link, joint, link, joint, link], "clamped", "free"),
+        [fa.Sensor("joint_angle", 1), fa.Sensor("joint_angle", 3), fa.Sensor("joint_angle", 5), fa.Sensor("deflection", 6, 0.5)],
+        [fa.Actuator("joint_torque", 1), fa.Actuator("joint_torque", 3), fa.Actuator("joint_torque", 5)],
+    )
+    omega = np.logspace(-2, 3, n)
+    three_s = median_seconds(lambda: fa.frequency_response(three, omega), max(3, samples // 2), min_seconds)
+    add(f"g_three_joint_{n}_frequencies_python", 1e3 * three_s, "ms")
+    add("g_three_joint_evaluations_per_second_python", n / three_s, "1/s")
+    if "g_three_joint_evaluations_per_second" in cpp:
+        add("g_three_joint_evaluations_per_second_cpp", cpp["g_three_joint_evaluations_per_second"]["value"], "1/s")
 
     sweep_figures(args, add)
 
