@@ -55,7 +55,8 @@ int run_design(const std::vector<std::string>& args) {
   run.result = design<double>(spec.plant, d, [&](const DesignIteration<double>& it) {
     std::ostringstream line;
     line << spec.name << ": iteration " << it.index << ": dominant pole " << pole_text(it.true_poles.back());
-    if (joint_feedback) line << ", kp " << it.position_gain << ", kv " << it.velocity_gain;
+    if (d.feedback == FeedbackStructure::observer) line << " (" << it.true_poles.size() << " placed with the observer's)";
+    else if (joint_feedback) line << ", kp " << it.position_gain << ", kv " << it.velocity_gain;
     else line << ", |K| " << it.gains.norm();
     line << ", error " << it.error;
     if (it.step < 1) line << ", step " << it.step;

@@ -9,6 +9,14 @@
 #include "flexarm/design/design_spec.hpp"
 
 namespace flexarm::python {
+namespace {
+
+FeedbackStructure feedback_structure(const std::string& name) {
+  return enum_from_name<FeedbackStructure>(
+      name, {{"static", FeedbackStructure::static_output}, {"observer", FeedbackStructure::observer}}, "feedback", "feedback");
+}
+
+}  // namespace
 
 void bind_design(py::module_& m) {
   using py::arg;
@@ -43,10 +51,16 @@ stability_margin : float
     Every closed-loop root needs Re s < -stability_margin |s| (default 1e-9).
 max_fit_residual : float
     The loop stops (diverged) when the fit residual of B exceeds this (default 0.5).
+feedback : str
+    ``"static"`` (default): u = -K y, at least model_order sensors; ``"observer"``: an
+    observer-based compensator on the modal model (any number of sensors).
+observer_targets : sequence of complex
+    With ``feedback="observer"``: the observer's poles (1/time), model_order with conjugates.
 )doc")
       .def(py::init([](std::vector<complex> targets, int model_order, double tolerance, int max_iterations,
                        int check_modes, double light_damping, const FitOptions& fit, const std::string& method,
-                       double stability_margin, double max_fit_residual) {
+                       double stability_margin, double max_fit_residual, const std::string& feedback,
+                       std::vector<complex> observer_targets) {
              DesignSpec d;
              d.targets = std::move(targets);
              d.model_order = model_order;
@@ -59,13 +73,16 @@ max_fit_residual : float
                                                      "method", "design method");
              d.stability_margin = stability_margin;
              d.max_fit_residual = max_fit_residual;
+             d.feedback = feedback_structure(feedback);
+             d.observer_targets = std::move(observer_targets);
              return d;
            }),
            arg("targets") = std::vector<complex>{}, arg("model_order") = DesignSpec{}.model_order,
            arg("tolerance") = DesignSpec{}.tolerance, arg("max_iterations") = DesignSpec{}.max_iterations,
            arg("check_modes") = DesignSpec{}.check_modes, arg("light_damping") = DesignSpec{}.light_damping,
            arg("fit") = FitOptions{}, arg("method") = "loop", arg("stability_margin") = DesignSpec{}.stability_margin,
-           arg("max_fit_residual") = DesignSpec{}.max_fit_residual)
+           arg("max_fit_residual") = DesignSpec{}.max_fit_residual, arg("feedback") = "static",
+           arg("observer_targets") = std::vector<complex>{})
       .def_property(
           "targets", [](const DesignSpec& d) { return to_array(d.targets); },
           [](DesignSpec& d, std::vector<complex> t) { d.targets = std::move(t); },
@@ -85,6 +102,13 @@ max_fit_residual : float
           "\"loop\" or \"exact\"")
       .def_readwrite("stability_margin", &DesignSpec::stability_margin, "required Re s < -margin |s| (dimensionless)")
       .def_readwrite("max_fit_residual", &DesignSpec::max_fit_residual, "fit residual at which the loop stops")
+      .def_property(
+          "feedback", [](const DesignSpec& d) { return std::string(to_string(d.feedback)); },
+          [](DesignSpec& d, const std::string& name) { d.feedback = feedback_structure(name); }, "\"static\" or \"observer\"")
+      .def_property(
+          "observer_targets", [](const DesignSpec& d) { return to_array(d.observer_targets); },
+          [](DesignSpec& d, std::vector<complex> t) { d.observer_targets = std::move(t); },
+          "the observer's poles (1/time), 1-D complex; for feedback=\"observer\"")
       .def("__repr__", [](const DesignSpec& d) {
         return "DesignSpec(targets=" + py::repr(py::cast(d.targets)).cast<std::string>() +
                ", model_order=" + std::to_string(d.model_order) + ", tolerance=" + repr_double(d.tolerance) +
@@ -102,6 +126,9 @@ max_fit_residual : float
       .def_property_readonly(
           "placed_poles", [](const Iteration& i) { return to_array(i.placed_poles); },
           "the modal model's poles after placement (1/time)")
+      .def_property_readonly(
+          "requested_poles", [](const Iteration& i) { return to_array(i.requested_poles); },
+          "observer designs: the poles asked of the model, corrected by the exact loop's misses (1/time)")
       .def_readonly("position_gain", &Iteration::position_gain, "total kp at the joint after this iteration (torque/rad)")
       .def_readonly("velocity_gain", &Iteration::velocity_gain,
                     "total kv at the joint after this iteration (torque/(rad/time))")
@@ -195,6 +222,13 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_readonly("gains", &Result::gains,
                     "K (actuators x sensors): the output feedback u = -K y the design added to the plant")
       .def_readonly("output_condition", &Result::output_condition, "condition number of the last modal model's C")
+      .def_property_readonly(
+          "feedback", [](const Result& r) { return std::string(to_string(r.feedback)); }, "\"static\" or \"observer\"")
+      .def_readonly("compensator", &Result::compensator,
+                    "observer designs: the Compensator (closed_loop_plant carries it), else None")
+      .def_property_readonly(
+          "observer_targets", [](const Result& r) { return to_array(r.observer_targets); },
+          "observer designs: the observer targets with conjugates (1/time)")
       .def_readonly("closed_loop_plant", &Result::closed_loop_plant, "the Plant with the final gains closed around it")
       .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
       .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")

@@ -180,6 +180,46 @@ ValueError
       .def("__repr__",
            [](const Actuator& a) { return port_repr("Actuator", to_string(a.kind), a.element, a.position, a.name); });
 
+  py::class_<Compensator>(m, "Compensator", R"doc(
+A dynamic output-feedback compensator: x_c' = A x_c + B y, u = -C x_c.
+
+An observer-based controller is one (``design`` with ``feedback="observer"`` returns it).
+Closed around a plant with ``Plant.with_compensator``, its states join the closed loop.
+
+Parameters
+----------
+A : numpy.ndarray
+    q x q, the compensator's dynamics (1/time).
+B : numpy.ndarray
+    q x p, how the sensors drive its states.
+C : numpy.ndarray
+    m x q, u = -C x_c.
+)doc")
+      .def(py::init([](Eigen::MatrixXd a, Eigen::MatrixXd b, Eigen::MatrixXd c) {
+             Compensator k;
+             k.A = std::move(a);
+             k.B = std::move(b);
+             k.C = std::move(c);
+             return k;
+           }),
+           arg("A"), arg("B"), arg("C"))
+      .def_readonly("A", &Compensator::A, "q x q (1/time)")
+      .def_readonly("B", &Compensator::B, "q x p")
+      .def_readonly("C", &Compensator::C, "m x q")
+      .def_property_readonly("states", &Compensator::states, "q")
+      .def(
+          "gain",
+          [](const Compensator& k, complex s) {
+            const auto at = k.evaluate(s);
+            FLEXARM_CHECK(!at.singular, "s", "is an eigenvalue of the compensator's A: H(s) is infinite there");
+            return ComplexMatrix<double>(at.gain);
+          },
+          arg("s"), "H(s) = C (sI - A)^-1 B (m x p, complex), the compensator as a transfer function")
+      .def("__repr__", [](const Compensator& k) {
+        return "Compensator(" + std::to_string(k.states()) + " states, " + std::to_string(k.B.cols()) + " sensors, " +
+               std::to_string(k.C.rows()) + " actuators)";
+      });
+
   py::class_<Plant>(m, "Plant", R"doc(
 The plant: a chain with its sensors and actuators, validated once when it is made.
 
@@ -228,6 +268,28 @@ Raises
 ValueError
     If K has the wrong shape or a non-finite entry.
 )doc")
+      .def("with_compensator", &Plant::with_compensator, arg("compensator"), R"doc(
+The plant with a dynamic compensator closed around it: x_c' = A x_c + B y, u = -C x_c + v.
+
+The result has the same ports; its eigenvalues are those of the plant and the compensator
+together (q more), from the bordered block system.
+
+Parameters
+----------
+compensator : Compensator
+    A (q x q), B (q x p), C (m x q), finite.
+
+Returns
+-------
+Plant
+
+Raises
+------
+ValueError
+    If the shapes do not fit the plant (naming compensator/A, /B or /C), an entry is not
+    finite, or the plant already has a compensator.
+)doc")
+      .def_property_readonly("compensator", &Plant::compensator, "the Compensator closed around the plant, or None")
       .def_property_readonly("output_feedback", &Plant::output_feedback,
                              "the feedback gains that did not fold into a joint (actuators x sensors; empty if none)")
       .def_property_readonly("has_output_feedback", &Plant::has_output_feedback,

@@ -31,6 +31,10 @@ using Complex = std::complex<Scalar>;
 /// makes M jump by J s^2 psi, and a rotary joint makes psi jump by its angle theta.
 enum StateIndex : int { kMinusW = 0, kPsi = 1, kMoment = 2, kShear = 3 };
 
+/// A dynamic complex matrix (transfer functions, modal models, feedback gains at one s).
+template <class Scalar>
+using ComplexMatrix = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
+
 template <class Scalar>
 using State = Eigen::Matrix<Complex<Scalar>, 4, 1>;
 

@@ -53,6 +53,7 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
     e["error"] = it.error;
     e["model_poles"] = complex_list(it.model_poles);
     e["placed_poles"] = complex_list(it.placed_poles);
+    if (!it.requested_poles.empty()) e["requested_poles"] = complex_list(it.requested_poles);
     e["position_gain"] = it.position_gain;
     e["velocity_gain"] = it.velocity_gain;
     e["fit_residual"] = it.fit_residual;
@@ -64,6 +65,7 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   j["iterations"] = iterations;
   j["gains"] = {{"position_gain", result.position_gain}, {"velocity_gain", result.velocity_gain}};
   j["joint_feedback"] = result.joint_feedback;
+  j["feedback"] = to_string(result.feedback);
   if (result.closed_loop_plant) {
     // u = -K y: rows the actuators, columns the sensors, by name (kind and element when unnamed)
     const auto& plant = *result.closed_loop_plant;
@@ -74,17 +76,32 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array(), columns = nlohmann::ordered_json::array();
     for (const auto& a : plant.actuators()) rows.push_back(label(a.name, to_string(a.kind), a.element));
     for (const auto& x : plant.sensors()) columns.push_back(label(x.name, to_string(x.kind), x.element));
-    nlohmann::ordered_json matrix = nlohmann::ordered_json::array();
-    for (Eigen::Index a = 0; a < result.gains.rows(); ++a) {
-      nlohmann::ordered_json row = nlohmann::ordered_json::array();
-      for (Eigen::Index i = 0; i < result.gains.cols(); ++i) row.push_back(result.gains(a, i));
-      matrix.push_back(row);
-    }
+    const auto matrix_json = [](const Eigen::MatrixXd& m) {  // row by row
+      nlohmann::ordered_json out = nlohmann::ordered_json::array();
+      for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        nlohmann::ordered_json row = nlohmann::ordered_json::array();
+        for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+        out.push_back(row);
+      }
+      return out;
+    };
     k["actuators"] = rows;
     k["sensors"] = columns;
-    k["K"] = matrix;
+    k["K"] = matrix_json(result.gains);
     k["output_condition"] = result.output_condition;
     j["output_feedback"] = k;
+    if (result.compensator) {
+      // x_c' = A x_c + B y, u = -C x_c, in the real modal coordinates of the design's model
+      nlohmann::ordered_json c;
+      c["states"] = result.compensator->states();
+      c["actuators"] = rows;
+      c["sensors"] = columns;
+      c["A"] = matrix_json(result.compensator->A);
+      c["B"] = matrix_json(result.compensator->B);
+      c["C"] = matrix_json(result.compensator->C);
+      c["observer_targets"] = complex_list(result.observer_targets);
+      j["compensator"] = c;
+    }
   }
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (const auto& m : result.higher_modes) {

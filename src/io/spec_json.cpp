@@ -152,34 +152,50 @@ complex parse_complex(const json& j, const std::string& p) {
 /// [re, im] with the shortest decimals that read back exactly (0.35, not 0.34999999999999998).
 std::string format_complex(const complex& z) { return json::array({z.real(), z.imag()}).dump(-1, ' ', true); }
 
+/// A list of poles in the open left half plane, each complex one standing for its conjugate too,
+/// model_order of them in all: the design's targets and observer targets (`noun`).
+std::vector<complex> parse_poles(const json& j, const std::string& path, int model_order, const std::string& noun) {
+  const json& list = as_array(j, path);
+  if (list.empty()) fail(path, "needs at least one " + noun);
+  std::vector<complex> out;
+  int poles = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string ip = child(path, i);
+    const complex t = parse_complex(list[i], ip);
+    if (t == complex(0)) fail(ip, "a " + noun + " at the origin is not allowed (" + noun + "s must have Re s < 0)");
+    if (t.real() >= 0)
+      fail(ip, noun + " " + format_complex(t) + " is in the closed right half plane (" + noun + "s must have Re s < 0)");
+    for (std::size_t k = 0; k < out.size(); ++k)
+      if (out[k] == t || out[k] == std::conj(t))
+        fail(ip, "repeats " + noun + " " + std::to_string(k) +
+                     (t.imag() != 0 ? " (a complex " + noun + " already stands for its conjugate)" : ""));
+    out.push_back(t);
+    poles += t.imag() != 0 ? 2 : 1;
+  }
+  if (poles != model_order)
+    fail(path, "the " + noun + "s stand for " + std::to_string(poles) + " poles (a complex " + noun +
+                   " counts with its conjugate) but model_order is " + std::to_string(model_order));
+  return out;
+}
+
 DesignSpec parse_design(const json& j, const std::string& p) {
   const Object o(j, p,
                  {"targets", "model_order", "tolerance", "max_iterations", "check_modes", "light_damping", "fit", "method",
-                  "stability_margin", "max_fit_residual"});
+                  "stability_margin", "max_fit_residual", "feedback", "observer_targets"});
   DesignSpec d;
   d.model_order = o.integer_or("model_order", d.model_order, 1, SpecLimits::max_model_order);
-
-  const std::string tp = o.at("targets");
-  const json& targets = as_array(o.require("targets"), tp);
-  if (targets.empty()) fail(tp, "needs at least one target");
-  int poles = 0;
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    const std::string ip = child(tp, i);
-    const complex t = parse_complex(targets[i], ip);
-    if (t == complex(0)) fail(ip, "a target at the origin is not allowed (targets must have Re s < 0)");
-    if (t.real() >= 0)
-      fail(ip, "target " + format_complex(t) + " is in the closed right half plane (targets must have Re s < 0)");
-    for (std::size_t k = 0; k < d.targets.size(); ++k)
-      if (d.targets[k] == t || d.targets[k] == std::conj(t))
-        fail(ip, "repeats target " + std::to_string(k) +
-                     (t.imag() != 0 ? " (a complex target already stands for its conjugate)" : ""));
-    d.targets.push_back(t);
-    poles += t.imag() != 0 ? 2 : 1;
+  d.targets = parse_poles(o.require("targets"), o.at("targets"), d.model_order, "target");
+  const std::string feedback = o.string_or("feedback", to_string(d.feedback));
+  if (feedback == "observer") d.feedback = FeedbackStructure::observer;
+  else if (feedback != "static")
+    fail(o.at("feedback"), "unknown feedback \"" + printable(feedback) + "\" (expected static or observer)");
+  if (const json* ot = o.find("observer_targets")) {
+    if (d.feedback != FeedbackStructure::observer)
+      fail(o.at("observer_targets"), "observer targets need \"feedback\": \"observer\"");
+    d.observer_targets = parse_poles(*ot, o.at("observer_targets"), d.model_order, "observer target");
+  } else if (d.feedback == FeedbackStructure::observer) {
+    fail(o.at("observer_targets"), "is required with \"feedback\": \"observer\" (the observer's poles, model_order of them)");
   }
-  if (poles != d.model_order)
-    fail(tp, "the targets stand for " + std::to_string(poles) +
-                 " poles (a complex target counts with its conjugate) but model_order is " +
-                 std::to_string(d.model_order));
 
   d.tolerance = o.number_or("tolerance", d.tolerance);
   check_positive(d.tolerance, o.at("tolerance"));
@@ -381,6 +397,12 @@ void write_spec(J& j, const ArmSpec& spec) {
     design["check_modes"] = d.check_modes;
     design["light_damping"] = d.light_damping;
     design["method"] = to_string(d.method);
+    design["feedback"] = to_string(d.feedback);
+    if (d.feedback == FeedbackStructure::observer) {
+      J observer = J::array();
+      for (const auto& t : d.observer_targets) observer.push_back(complex_json<J>(t));
+      design["observer_targets"] = std::move(observer);
+    }
     design["stability_margin"] = d.stability_margin;
     design["max_fit_residual"] = d.max_fit_residual;
     J fit = J::object();

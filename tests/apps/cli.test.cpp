@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <complex>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -303,6 +304,35 @@ TEST_CASE("design with two motors: exit 0 and the 2 x 4 gain matrix with its row
     const double re = p.at(0).get<double>(), im = p.at(1).get<double>();  // [re, im]
     bool near = false;
     for (double t : {-0.2, -0.25, -0.3, -0.35}) near = near || std::hypot(re - t, im) <= 1e-6 * std::abs(t);
+    CHECK(near);
+  }
+}
+
+TEST_CASE("design with an observer on the joint angle alone: exit 0 and the compensator in the report", "[apps][cli]") {
+  // The spec's one sensor cannot place a four-state model statically; the report carries the
+  // observer-based compensator (4 states, from 1 sensor to 1 actuator) and the verdict on all the
+  // closed loop's roots. The placed poles are re-read from the report and compared with the
+  // spec's targets and observer targets (1e-6 relative, the spec's tolerance).
+  require_binary();
+  const Run r = run("design -q " + quote((kSource / "examples/specs/observer_joint_angle.json").string()));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("specification_met") == true);
+  CHECK(j.at("feedback") == "observer");
+  const auto& c = j.at("compensator");
+  CHECK(c.at("states") == 4);
+  CHECK(c.at("sensors") == nlohmann::json::array({"angle"}));
+  REQUIRE(c.at("A").size() == 4);
+  CHECK(c.at("B").at(0).size() == 1);
+  CHECK(c.at("C").size() == 1);
+  const std::vector<std::complex<double>> wanted{{-1.36, 1.36}, {-0.5, 9.87}, {-2.5, 2.5}, {-1.0, 9.87}};
+  const auto& last = j.at("iterations").back().at("dominant_poles");
+  REQUIRE(last.size() == 8);
+  for (const auto& p : last) {
+    const std::complex<double> z(p.at(0).get<double>(), std::abs(p.at(1).get<double>()));
+    bool near = false;
+    for (const auto& t : wanted) near = near || std::abs(z - t) <= 1e-6 * std::abs(t);
     CHECK(near);
   }
 }

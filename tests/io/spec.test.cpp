@@ -230,9 +230,29 @@ TEST_CASE("bad specs are rejected with the JSON pointer of the offending field",
        "/chain/1/gain: unknown field (expected type, stiffness, damping, position_gain, velocity_gain, actuated)"},
       {"unknown design key", [](json& j) { j["design"]["order"] = 2; },
        "/design/order: unknown field (expected targets, model_order, tolerance, max_iterations, check_modes, "
-       "light_damping, fit, method, stability_margin, max_fit_residual)"},
+       "light_damping, fit, method, stability_margin, max_fit_residual, feedback, observer_targets)"},
       {"unknown design method", [](json& j) { j["design"]["method"] = "newton"; },
        "/design/method: unknown method \"newton\" (expected loop or exact)"},
+      {"unknown feedback", [](json& j) { j["design"]["feedback"] = "dynamic"; },
+       "/design/feedback: unknown feedback \"dynamic\" (expected static or observer)"},
+      {"observer without its targets", [](json& j) { j["design"]["feedback"] = "observer"; },
+       "/design/observer_targets: is required with \"feedback\": \"observer\" (the observer's poles, model_order of them)"},
+      {"observer targets with static feedback", [](json& j) { j["design"]["observer_targets"] = json::parse("[[-1, 1]]"); },
+       "/design/observer_targets: observer targets need \"feedback\": \"observer\""},
+      {"observer targets short of the model order",
+       [](json& j) {
+         j["design"]["feedback"] = "observer";
+         j["design"]["observer_targets"] = json::parse("[[-1, 0]]");
+       },
+       "/design/observer_targets: the observer targets stand for 1 poles (a complex observer target counts with its "
+       "conjugate) but model_order is 2"},
+      {"right-half-plane observer target",
+       [](json& j) {
+         j["design"]["feedback"] = "observer";
+         j["design"]["observer_targets"] = json::parse("[[0.5, 1]]");
+       },
+       "/design/observer_targets/0: observer target [0.5,1.0] is in the closed right half plane (observer targets must "
+       "have Re s < 0)"},
       {"unknown fit key", [](json& j) { j["design"]["fit"] = {{"points", 3}}; },
        "/design/fit/points: unknown field (expected points_per_eigenvalue, offset)"},
       {"position on a joint sensor", [](json& j) { j["sensors"][0]["position"] = 0.0; },

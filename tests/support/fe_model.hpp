@@ -242,4 +242,53 @@ std::vector<std::complex<Scalar>> fe_eigenvalues(const FeMatrices<Scalar>& fe) {
   return out;
 }
 
+
+/// The generalized force vector r of joint `joint` in the reduced coordinates: its angle is
+/// r^T q (up to a sign that a collocated loop does not see) and a torque across it is r u. Read
+/// off the assembly itself: a unit position gain adds exactly r r^T to K (see the file comment).
+template <class Scalar>
+fe_detail::Vector<Scalar> fe_joint_vector(const flexarm::BasicChain<Scalar>& chain, std::size_t joint, int elements_per_beam) {
+  const auto& j = std::get<flexarm::BasicRotaryJoint<Scalar>>(chain.element(joint));
+  const auto base = assemble_fe(chain, elements_per_beam);
+  const auto unit = assemble_fe(chain.with_joint_gains(joint, j.position_gain + Scalar(1), j.velocity_gain), elements_per_beam);
+  const fe_detail::Matrix<Scalar> rr = unit.K - base.K;
+  Eigen::Index k = 0;
+  rr.diagonal().maxCoeff(&k);
+  return rr.col(k) / std::sqrt(rr(k, k));
+}
+
+/// Eigenvalues of the FE model with a compensator x_c' = A x_c + B y, u = -C x_c closed around
+/// joint `joint` (its angle measured, its torque applied: m = p = 1), from the first-order form
+/// of [q, q', x_c] by QZ; ordered as fe_eigenvalues.
+template <class Scalar>
+std::vector<std::complex<Scalar>> fe_compensated_eigenvalues(const flexarm::BasicChain<Scalar>& chain, std::size_t joint,
+                                                             int elements_per_beam, const fe_detail::Matrix<Scalar>& ac,
+                                                             const fe_detail::Matrix<Scalar>& bc, const fe_detail::Matrix<Scalar>& cc) {
+  using Matrix = fe_detail::Matrix<Scalar>;
+  const auto fe = assemble_fe(chain, elements_per_beam);
+  const auto r = fe_joint_vector(chain, joint, elements_per_beam);
+  const auto n = fe.M.rows(), q = ac.rows();
+  Matrix a = Matrix::Zero(2 * n + q, 2 * n + q), b = Matrix::Identity(2 * n + q, 2 * n + q);
+  a.block(0, n, n, n).setIdentity();
+  a.block(n, 0, n, n) = -fe.K;
+  a.block(n, n, n, n) = -fe.C;
+  a.block(n, 2 * n, n, q) = -r * cc.row(0);         // M q'' = ... + r u, u = -C x_c
+  a.block(2 * n, 0, q, n) = bc.col(0) * r.transpose();  // x_c' = A x_c + B (r^T q)
+  a.block(2 * n, 2 * n, q, q) = ac;
+  b.block(n, n, n, n) = fe.M;
+  Eigen::GeneralizedEigenSolver<Matrix> solver(a, b, false);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge");
+  std::vector<std::complex<Scalar>> out;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    const std::complex<Scalar> alpha = solver.alphas()(i);
+    const Scalar beta = solver.betas()(i);
+    if (!(std::abs(beta) > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon() * std::abs(alpha))) continue;
+    out.push_back(alpha / beta);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
+    return std::abs(x) != std::abs(y) ? std::abs(x) < std::abs(y) : x.imag() < y.imag();
+  });
+  return out;
+}
+
 }  // namespace flexarm_test

@@ -16,8 +16,11 @@
 #include <vector>
 
 #include "flexarm/control/pole_placement.hpp"
+#include "flexarm/design/design_result.hpp"
 #include "flexarm/design/design_spec.hpp"
+#include "flexarm/design/design_steps.hpp"
 #include "flexarm/design/exact_joint_gains.hpp"
+#include "flexarm/design/observer_design.hpp"
 #include "flexarm/design/verdict.hpp"
 #include "flexarm/modal/modal_model.hpp"
 #include "flexarm/plant/plant.hpp"
@@ -27,257 +30,7 @@
 
 namespace flexarm {
 
-template <class Scalar>
-struct DesignIteration {
-  int index = 0;
-  /// The true dominant poles of the exact model with this iteration's gains (iteration 0: the
-  /// chain as given), tracked to the targets; conjugates included.
-  std::vector<Complex<Scalar>> true_poles;
-  /// Eigenvalues of the modal model this iteration designed on (the previous true poles), and the
-  /// model's poles after placement (equal to the targets up to the placement's accuracy).
-  std::vector<Complex<Scalar>> model_poles, placed_poles;
-  /// total kp, kv at the first actuated joint after this iteration (the chain's own and what
-  /// the design folded in)
-  Scalar position_gain = 0, velocity_gain = 0;
-  /// m x p: the output feedback u = -K y the design has added to the plant so far (DesignResult::gains)
-  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> gains;
-  Scalar fit_residual = 0;
-  Scalar condition = 0;       ///< of the placement (PolePlacement::condition)
-  Scalar error = 0;           ///< max over targets of |true pole - target|
-  Scalar relative_error = 0;  ///< max over targets of |true pole - target| / |target|: the stopping rule's
-  /// Fraction of the placement's gain increment taken: 1, or less where the full step made the
-  /// error grow (step control).
-  Scalar step = 1;
-};
-
-/// The exact one-joint design (design/exact_joint_gains.hpp) and its verdict, beside the loop's.
-template <class Scalar>
-struct ExactDesign {
-  ExactJointGains<Scalar> gains;
-  DesignVerdict<Scalar> verdict;  ///< of the closed loop with these gains (empty if gains failed)
-};
-
-template <class Scalar>
-struct DesignResult {
-  /// The loop's outcome: converged when its true dominant poles met the targets. Whether the
-  /// design meets the specification is `verdict.specification_met`.
-  Status status = Status::failed;
-  std::string message;
-  DesignMethod method = DesignMethod::loop;         ///< which route gave the gains below
-  std::vector<DesignIteration<Scalar>> iterations;  ///< [0] is the starting point
-  std::vector<Complex<Scalar>> targets;             ///< with conjugates completed
-  std::size_t joint = 0;                            ///< the first actuated joint (element index)
-  /// final total kp, kv of that joint (the best iterate if not converged): the whole design when
-  /// it is one joint fed back its own angle and rate (joint_feedback)
-  Scalar position_gain = 0, velocity_gain = 0;
-  /// Whether the plant is one joint torque fed back its own joint's angle and/or rate (the
-  /// paper's case): then the gains fold into the joint and the exact one-joint design applies.
-  bool joint_feedback = false;
-  /// m x p, rows the actuators and columns the sensors in the plant's order: the output feedback
-  /// u = -K y (u in actuator units, y in sensor units) that the design adds to the plant as given.
-  /// For joint feedback, the entries of the angle and rate columns are the added kp and kv.
-  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> gains;
-  /// 2-norm condition of the last modal model's C (p x n): the error gain of K = K_x C^+.
-  Scalar output_condition = 0;
-  /// The plant with the final gains closed around it (BasicPlant::with_output_feedback).
-  std::optional<BasicPlant<Scalar>> closed_loop_plant;
-  /// The closed loop with the final gains against the targets (design/verdict.hpp).
-  DesignVerdict<Scalar> verdict;
-  bool specification_met = false;                   ///< verdict.specification_met
-  std::vector<ModeCheck<Scalar>> higher_modes;      ///< the first check_modes closed-loop eigenvalues, classified
-  /// The certificate of the closed-loop eigenvalue list (RootSet::certified and its counts).
-  bool higher_modes_certified = false;
-  int higher_modes_found = 0, higher_modes_counted = -1;
-  bool dominant_placed = false;  ///< the targets are met and no other root dominates them ((a) and (c))
-  std::vector<std::string> warnings;
-  /// The chain with the final gains folded into its joints (closed_loop_plant's chain; the
-  /// whole closed loop when joint_feedback).
-  std::optional<BasicChain<Scalar>> closed_loop;
-  /// The exact one-joint solution, when the plant is one actuated joint fed back its own angle
-  /// and/or rate and the targets are two poles (computed for comparison, or as the design when
-  /// DesignSpec::method is exact).
-  std::optional<ExactDesign<Scalar>> exact;
-};
-
 namespace detail {
-
-/// Whether every complex value of the list has its conjugate in it (as often as itself).
-template <class Scalar>
-bool conjugate_closed(const std::vector<Complex<Scalar>>& values) {
-  for (const auto& v : values) {
-    if (RootOrder<Scalar>::is_real(v)) continue;
-    const auto count = [&](const Complex<Scalar>& w) {
-      return std::count_if(values.begin(), values.end(), [&](const Complex<Scalar>& u) { return RootOrder<Scalar>::same(u, w); });
-    };
-    if (count(v) != count(std::conj(v))) return false;
-  }
-  return true;
-}
-
-/// For each target the nearest root not yet taken (the dominant poles tracked to the
-/// prediction). The tracked set must be closed under conjugation, or the modal model built on it
-/// is not that of a real system and its gains are not real: when the nearest roots are not (two
-/// real targets near one complex pair's upper member and a real root, say), the pairs (target,
-/// root) are taken by increasing distance, a complex root only together with its conjugate and
-/// the free target nearest to that.
-template <class Scalar>
-std::vector<Complex<Scalar>> track(const std::vector<Root<Scalar>>& roots, const std::vector<Complex<Scalar>>& targets) {
-  using std::abs;
-  std::vector<Complex<Scalar>> out;
-  std::vector<bool> taken(roots.size(), false);
-  for (const auto& t : targets) {
-    std::size_t best = roots.size();
-    for (std::size_t k = 0; k < roots.size(); ++k)
-      if (!taken[k] && (best == roots.size() || abs(roots[k].value - t) < abs(roots[best].value - t))) best = k;
-    if (best == roots.size()) break;
-    taken[best] = true;
-    out.push_back(roots[best].value);
-  }
-  if (out.size() < targets.size() || conjugate_closed(out)) return out;
-  // the roots as units: a real root, or a complex root with its conjugate
-  std::vector<std::vector<std::size_t>> units;
-  std::vector<bool> used(roots.size(), false);
-  for (std::size_t r = 0; r < roots.size(); ++r) {
-    if (used[r]) continue;
-    used[r] = true;
-    std::vector<std::size_t> unit{r};
-    if (!RootOrder<Scalar>::is_real(roots[r].value))
-      for (std::size_t k = r + 1; k < roots.size(); ++k)
-        if (!used[k] && RootOrder<Scalar>::same(roots[k].value, std::conj(roots[r].value))) {
-          used[k] = true;
-          unit.push_back(k);
-          break;
-        }
-    if (unit.size() == 2 || RootOrder<Scalar>::is_real(roots[r].value)) units.push_back(unit);
-  }
-  // every choice of units with as many roots as targets (a few units: the search's count),
-  // matched greedily by distance; the smallest total distance wins
-  const std::size_t nu = std::min<std::size_t>(units.size(), 16);
-  Scalar best_cost = std::numeric_limits<Scalar>::infinity();
-  std::vector<Complex<Scalar>> best;
-  for (unsigned long mask = 1; mask < (1ul << nu); ++mask) {
-    std::vector<std::size_t> chosen;
-    for (std::size_t u = 0; u < nu; ++u)
-      if (mask & (1ul << u)) chosen.insert(chosen.end(), units[u].begin(), units[u].end());
-    if (chosen.size() != targets.size()) continue;
-    std::vector<std::size_t> root_of(targets.size(), roots.size());
-    std::vector<bool> free_root(chosen.size(), true);
-    Scalar cost = 0;
-    for (std::size_t step = 0; step < targets.size(); ++step) {
-      std::size_t bt = 0, br = 0;
-      Scalar bd = std::numeric_limits<Scalar>::infinity();
-      for (std::size_t t = 0; t < targets.size(); ++t)
-        for (std::size_t c = 0; c < chosen.size(); ++c)
-          if (root_of[t] == roots.size() && free_root[c] && abs(roots[chosen[c]].value - targets[t]) < bd) {
-            bd = abs(roots[chosen[c]].value - targets[t]);
-            bt = t;
-            br = c;
-          }
-      root_of[bt] = chosen[br];
-      free_root[br] = false;
-      cost += bd;
-    }
-    if (cost < best_cost) {
-      best_cost = cost;
-      best.clear();
-      for (std::size_t t = 0; t < targets.size(); ++t) best.push_back(roots[root_of[t]].value);
-    }
-  }
-  return best.empty() ? out : best;
-}
-
-/// Whether the plant is one joint torque fed back the angle and/or rate of its own joint: the
-/// paper's loop, whose gains fold into the joint (and the exact one-joint design applies).
-template <class Scalar>
-bool is_joint_feedback(const BasicPlant<Scalar>& plant) {
-  if (plant.inputs() != 1 || plant.actuators()[0].kind != ActuatorKind::joint_torque) return false;
-  for (const auto& x : plant.sensors())
-    if (!is_joint_sensor(x.kind) || x.element != plant.actuators()[0].element) return false;
-  return true;
-}
-
-/// Validation phase: the plant and the spec fit the loop (at least one actuator, at least as many
-/// measurements as model states, targets in the open left half plane, no more targets than
-/// states). Returns the targets with their conjugates.
-template <class Scalar>
-std::vector<Complex<Scalar>> check_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec) {
-  FLEXARM_CHECK(plant.inputs() >= 1, "actuators", "the design needs at least one actuator");
-  FLEXARM_CHECK(spec.model_order >= 1, "design/model_order", "must be at least 1");
-  FLEXARM_CHECK(plant.outputs() >= spec.model_order, "design/model_order",
-                "static output feedback u = -K_x C^+ y places the model's poles only with at least as many measurements as "
-                "model states ("
-                    << plant.outputs() << " sensors, model order " << spec.model_order
-                    << "); fewer measurements than modes need an observer, which this version does not design");
-  auto targets = complete_conjugates(spec.targets);
-  FLEXARM_CHECK(static_cast<int>(targets.size()) == spec.model_order, "design/targets",
-                "with conjugates the targets number " << targets.size() << ", the model order is " << spec.model_order);
-  for (const auto& t : targets)
-    FLEXARM_CHECK(t.real() < Scalar(0), "design/targets", "every target must lie in the open left half plane");
-  FLEXARM_CHECK(spec.tolerance > Scalar(0), "design/tolerance", "must be positive");
-  FLEXARM_CHECK(spec.max_iterations >= 1, "design/max_iterations", "must be at least 1");
-  FLEXARM_CHECK(spec.max_fit_residual > Scalar(0), "design/max_fit_residual", "must be positive");
-  FLEXARM_CHECK(spec.stability_margin >= Scalar(0), "design/stability_margin", "must not be negative");
-  return targets;
-}
-
-/// kp, kv of joint `element` of the plant's chain (0, 0 if it is not a joint).
-template <class Scalar>
-std::pair<Scalar, Scalar> joint_gains(const BasicPlant<Scalar>& plant, std::size_t element) {
-  if (const auto* j = std::get_if<BasicRotaryJoint<Scalar>>(&plant.chain().element(element)))
-    return {j->position_gain, j->velocity_gain};
-  return {Scalar(0), Scalar(0)};
-}
-
-/// An actuator moves a mode when its participation (ModeReadings) exceeds this: rounding
-/// leaves ~1e-15 where it does no work at all, and an actuator merely close to a node of the
-/// mode stays far above (a safety margin, not an accuracy goal).
-template <class Scalar>
-constexpr Scalar kParticipationTolerance = Scalar(1e-8);
-
-/// Before any iteration: every modelled mode must be movable by the actuators (the rank of
-/// their participation, for repeated modes), or no gain can place it; throws naming the mode.
-template <class Scalar>
-void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled) {
-  using std::abs;
-  for (std::size_t k = 0; k < modelled.size(); ++k) {
-    const Complex<Scalar> l = modelled[k];
-    if (l.imag() < Scalar(0) || (k > 0 && l == modelled[k - 1])) continue;  // checked with its conjugate or its twin
-    const auto readings = mode_readings(plant, l);
-    const int shapes = static_cast<int>(readings.participation.cols());
-    Eigen::JacobiSVD<ComplexMatrix<Scalar>> svd(readings.participation);
-    int rank = 0;
-    for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > kParticipationTolerance<Scalar>;
-    if (rank == shapes) continue;
-    std::ostringstream why;
-    why << "modelled mode " << k + 1 << " (s = " << l.real() << (l.imag() < 0 ? " - " : " + ") << abs(l.imag()) << "i";
-    if (l == Complex<Scalar>(0)) why << ", " << (shapes == 1 ? "a rigid-body motion" : "rigid-body motions");
-    why << ") cannot be moved by the actuators: ";
-    if (shapes > 1) why << (shapes - rank) << " of the " << shapes << " independent motions there are beyond their reach";
-    else {
-      why << "none does work on it (";
-      for (int a = 0; a < plant.inputs(); ++a) {
-        const auto& act = plant.actuators()[static_cast<std::size_t>(a)];
-        why << (a ? "; " : "") << to_string(act.kind) << " at element " << act.element
-            << (act.kind == ActuatorKind::joint_torque ? ": the joint does not turn in this mode" : ": the point does not move in this mode");
-      }
-      why << ")";
-    }
-    throw invalid_argument("actuators: " + why.str());
-  }
-}
-
-/// max over targets of |pole - target| (absolute and relative to |target|).
-template <class Scalar>
-std::pair<Scalar, Scalar> target_error(const std::vector<Complex<Scalar>>& poles, const std::vector<Complex<Scalar>>& targets) {
-  using std::abs;
-  Scalar e = 0, r = 0;
-  for (std::size_t k = 0; k < poles.size() && k < targets.size(); ++k) {
-    e = std::max(e, abs(poles[k] - targets[k]));
-    r = std::max(r, abs(poles[k] - targets[k]) / abs(targets[k]));
-  }
-  if (poles.size() < targets.size()) e = r = std::numeric_limits<Scalar>::infinity();
-  return {e, r};
-}
 
 /// The gain increments of one model update (steps 2 and 3 of design()).
 template <class Scalar>
@@ -379,6 +132,53 @@ std::optional<ExactDesign<Scalar>> exact_design(const BasicPlant<Scalar>& plant,
 
 }  // namespace detail
 
+namespace detail {
+
+/// The verdict's conclusions in the result (sec. 4.3.3: the closed-loop eigenvalues, as the
+/// verdict classified them), shared by both routes.
+template <class Scalar>
+void conclude(const BasicDesignSpec<Scalar>& spec, DesignResult<Scalar>& result) {
+  const auto& v = result.verdict;
+  result.specification_met = v.specification_met;
+  result.higher_modes_certified = v.certified;
+  result.higher_modes_found = v.found;
+  result.higher_modes_counted = v.counted;
+  for (std::size_t k = 0; k < v.modes.size() && static_cast<int>(k) < spec.check_modes; ++k) result.higher_modes.push_back(v.modes[k]);
+  result.dominant_placed = v.targets_met && v.targets_dominant;
+  for (const auto& f : v.failures) result.warnings.push_back(f);
+  for (const auto& w : v.warnings) result.warnings.push_back(w);
+  if (!v.specification_met && result.status == Status::converged)
+    result.message += ", but the closed loop does not meet the specification (see warnings)";
+  result.closed_loop = result.closed_loop_plant->chain();
+}
+
+/// The observer route after iteration 0: the iterations (observer_design.hpp), the compensator
+/// of the best iterate and the verdict over all closed-loop roots.
+template <class Scalar>
+DesignResult<Scalar> finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
+                                            const std::vector<Complex<Scalar>>& all_targets, const RootSearchOptions<Scalar>& search,
+                                            const VerdictOptions<Scalar>& judge, RootSet<Scalar> open_roots, DesignResult<Scalar>& result,
+                                            const std::function<void(const DesignIteration<Scalar>&)>& on_iteration) {
+  const std::size_t reported = result.iterations.size();
+  auto outcome = observer_iterations(plant, spec, all_targets, search, std::move(open_roots), result);
+  if (on_iteration)
+    for (std::size_t k = reported; k < result.iterations.size(); ++k) on_iteration(result.iterations[k]);
+  result.gains = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>::Zero(plant.inputs(), plant.outputs());
+  result.compensator = outcome.best_compensator;
+  result.closed_loop_plant = outcome.best_plant;
+  if (outcome.best_compensator) {
+    result.verdict = judge_closed_loop(outcome.best_roots, all_targets, judge);
+  } else {
+    result.verdict = DesignVerdict<Scalar>{};
+    result.verdict.failures.push_back("no compensator was computed: " + result.message);
+  }
+  std::tie(result.position_gain, result.velocity_gain) = joint_gains(*result.closed_loop_plant, result.joint);
+  conclude(spec, result);
+  return result;
+}
+
+}  // namespace detail
+
 /// \brief The design loop of sec. 4.1: static output feedback u = -K y from any sensors to any
 /// actuators, designed on the modal model and checked on the exact closed loop.
 ///
@@ -401,10 +201,15 @@ std::optional<ExactDesign<Scalar>> exact_design(const BasicPlant<Scalar>& plant,
 /// If the loop did not converge, the gains of its best iterate are kept. Then the closed loop
 /// with those gains is judged (design/verdict.hpp): `specification_met` only when the targets
 /// are met by certified roots, every root is stable and no other root dominates the targets.
+/// With fewer measurements than model states (or whenever DesignSpec::feedback is observer) the
+/// feedback is an observer-based compensator instead (design/observer_design.hpp): its states
+/// join the closed loop, whose poles, plant and compensator together, are found, certified and
+/// judged against the targets and the observer targets.
 /// For one joint fed back its own angle and rate with two target poles the exact gains
 /// (design/exact_joint_gains.hpp) are computed too and judged the same way; DesignSpec::method
 /// chooses which gives the result.
-/// \param plant the arm with its initial gains, p sensors (at least model_order) and m actuators
+/// \param plant the arm with its initial gains, p sensors (at least model_order for static
+///   feedback, at least one for an observer) and m actuators
 /// \param spec targets (1/time) and options
 /// \param on_iteration called with each iteration as it completes (progress output), if given
 /// \return the iterations, the final gains K (m x p), the verdict; non-convergence is a status,
@@ -438,8 +243,16 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
 
   BasicPlant<Scalar> current = plant;
   Gains added = Gains::Zero(plant.inputs(), plant.outputs());  // K added so far
+  const bool observer = spec.feedback == FeedbackStructure::observer;
+  result.feedback = spec.feedback;
+  // the targets the closed loop is judged against: an observer's poles are the loop's too
+  std::vector<C> all_targets = result.targets;
+  if (observer) {
+    result.observer_targets = complete_conjugates(spec.observer_targets);
+    all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
+  }
   RootSearchOptions<Scalar> search;
-  search.count = std::max(spec.model_order + 2, spec.check_modes);
+  search.count = std::max(static_cast<int>(all_targets.size()) + 2, spec.check_modes);
 
   auto true_roots = find_eigenvalues(current, search);
   // iteration 0: the dominant poles are the lowest-frequency ones
@@ -451,9 +264,10 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   detail::check_controllable(plant, it0.true_poles);
   std::tie(it0.position_gain, it0.velocity_gain) = detail::joint_gains(current, joint);
   it0.gains = added;
-  std::tie(it0.error, it0.relative_error) = detail::target_error(detail::track(true_roots.roots, result.targets), result.targets);
+  std::tie(it0.error, it0.relative_error) = detail::target_error(detail::track(true_roots.roots, all_targets), all_targets);
   result.iterations.push_back(it0);
   if (on_iteration) on_iteration(it0);
+  if (observer) return detail::finish_observer_design(plant, spec, all_targets, search, judge, std::move(true_roots), result, on_iteration);
 
   std::vector<C> dominant = it0.true_poles;
   std::size_t best = 0;  // the iterate with the smallest error
@@ -578,20 +392,9 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   }
   std::tie(result.position_gain, result.velocity_gain) = detail::joint_gains(*result.closed_loop_plant, joint);
 
-  // sec. 4.3.3: the closed-loop eigenvalues, as the verdict classified them
-  const auto& v = result.verdict;
-  result.specification_met = v.specification_met;
-  result.higher_modes_certified = v.certified;
-  result.higher_modes_found = v.found;
-  result.higher_modes_counted = v.counted;
-  for (std::size_t k = 0; k < v.modes.size() && static_cast<int>(k) < spec.check_modes; ++k) result.higher_modes.push_back(v.modes[k]);
-  result.dominant_placed = v.targets_met && v.targets_dominant;
-  for (const auto& f : v.failures) result.warnings.push_back(f);
-  for (const auto& w : v.warnings) result.warnings.push_back(w);
-  if (!v.specification_met && result.status == Status::converged)
-    result.message += ", but the closed loop does not meet the specification (see warnings)";
-  result.closed_loop = result.closed_loop_plant->chain();
+  detail::conclude(spec, result);
   return result;
 }
+
 
 }  // namespace flexarm

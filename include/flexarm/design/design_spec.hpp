@@ -18,6 +18,14 @@ enum class DesignMethod {
 
 inline const char* to_string(DesignMethod m) { return m == DesignMethod::exact ? "exact" : "loop"; }
 
+/// How the measurements are fed back to the actuators.
+enum class FeedbackStructure {
+  static_output,  ///< u = -K y: needs at least as many sensors as model states
+  observer        ///< an observer-based compensator (design/observer_design.hpp): any number of sensors
+};
+
+inline const char* to_string(FeedbackStructure f) { return f == FeedbackStructure::observer ? "observer" : "static"; }
+
 template <class Scalar>
 struct BasicDesignSpec {
   /// Desired poles of the modal model; a complex target stands for its conjugate too.
@@ -32,6 +40,12 @@ struct BasicDesignSpec {
   Scalar light_damping = Scalar(0.02);  ///< damping ratio below which a mode is flagged
   BasicFitOptions<Scalar> fit{};
   DesignMethod method = DesignMethod::loop;
+  /// Static output feedback, or an observer-based compensator (then observer_targets are needed).
+  FeedbackStructure feedback = FeedbackStructure::static_output;
+  /// Poles of the observer's error dynamics on the modal model (1/time), model_order of them with
+  /// conjugates, in the open left half plane; for FeedbackStructure::observer only. Usually 2-5
+  /// times faster than the targets, so that the estimate settles before the arm does.
+  std::vector<Complex<Scalar>> observer_targets;
   /// Condition (b) of the verdict: every closed-loop root needs Re s < -stability_margin |s|.
   /// A safety margin above the roots' accuracy (~1e-12 relative), far below any damping a design
   /// would call stable (the lightest mode of Table 4-2's designs has damping ratio ~1e-4).

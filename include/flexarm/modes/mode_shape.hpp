@@ -277,6 +277,11 @@ struct ModeReadings {
   /// equations are symmetric, so an actuator's column of B for the mode is proportional to this
   /// collocated reading: 0 means the actuator does no work on the mode and cannot move it.
   Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> participation;
+  /// p x q: how much each sensor sees each mode, relative: its displacement reading over the
+  /// mode's largest value of the same quantity along the chain (|w| for a deflection, |psi| for a
+  /// slope or a joint angle, |M| for a moment, |V| for a shear). 0 means the sensor sits at a
+  /// node of the mode: no estimator can see the mode through it.
+  Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> observation;
   std::vector<Scalar> residuals;  ///< |A x| / (|A| |x|) of each mode's null vector
 };
 
@@ -307,6 +312,7 @@ ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Comple
   out.outputs.resize(p, q);
   out.displacements.resize(p, q);
   out.participation.resize(m, q);
+  out.observation.resize(p, q);
   const auto& nodes = sys.nodes();
   for (int j = 0; j < q; ++j) {
     const typename detail::BlockSystem<Scalar>::Vector v = x.col(j);
@@ -316,10 +322,18 @@ ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Comple
       sensor.kind = detail::displacement_kind(sensor.kind);
       out.displacements(i, j) = detail::output(sys, sensor, v);
     }
-    Scalar largest_w = 0, largest_psi = 0;
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-      largest_w = std::max(largest_w, abs(v(4 * static_cast<int>(n) + kMinusW)));
-      largest_psi = std::max(largest_psi, abs(v(4 * static_cast<int>(n) + kPsi)));
+    Scalar largest[4] = {0, 0, 0, 0};  // of each state component over the nodes
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      for (int c = 0; c < 4; ++c) largest[c] = std::max(largest[c], abs(v(4 * static_cast<int>(n) + c)));
+    const Scalar largest_w = largest[kMinusW], largest_psi = largest[kPsi];
+    for (int i = 0; i < p; ++i) {
+      const SensorKind kind = detail::displacement_kind(plant.sensors()[static_cast<std::size_t>(i)].kind);
+      const int component = kind == SensorKind::deflection ? kMinusW
+                            : kind == SensorKind::moment   ? kMoment
+                            : kind == SensorKind::shear    ? kShear
+                                                           : kPsi;  // slope, joint angle
+      const Scalar scale = largest[component];
+      out.observation(i, j) = scale > Scalar(0) ? out.displacements(i, j) / scale : Complex<Scalar>(0);
     }
     for (int a = 0; a < m; ++a) {
       const auto& act = plant.actuators()[static_cast<std::size_t>(a)];

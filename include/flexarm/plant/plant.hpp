@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/detail/block_system.hpp"
 #include "flexarm/errors.hpp"
+#include "flexarm/plant/compensator.hpp"
 #include "flexarm/plant/ports.hpp"
 
 namespace flexarm {
@@ -109,11 +111,33 @@ class BasicPlant {
     return p;
   }
 
+  /// \brief The plant with a dynamic compensator closed around it: x_c' = A x_c + B y,
+  /// u = -C x_c + v (plant/compensator.hpp).
+  ///
+  /// As with_output_feedback, the result is a plant with the same ports (inputs v) whose
+  /// transfer function, mode shapes and eigenvalues are those of the closed loop; its eigenvalues
+  /// are those of the plant and the compensator together (q more). Static output feedback, before
+  /// or after, adds to it.
+  /// \param compensator A (q x q), B (q x p), C (m x q), finite
+  /// \throws invalid_argument if the shapes do not fit the plant, an entry is not finite
+  ///   ("compensator/A", ...) or the plant already has a compensator ("compensator")
+  BasicPlant with_compensator(BasicCompensator<Scalar> compensator) const {
+    FLEXARM_CHECK(!compensator_, "compensator", "the plant already has a compensator closed around it");
+    compensator.validate(inputs(), outputs(), "compensator");
+    BasicPlant p = *this;
+    p.compensator_ = std::move(compensator);
+    return p;
+  }
+
   /// The gains of with_output_feedback that do not fold into a joint (inputs() x outputs()), or
   /// an empty matrix when there are none.
   const GainMatrix& output_feedback() const { return feedback_; }
-  /// Whether some output feedback acts beyond the chain's joints (output_feedback() is not empty).
-  bool has_output_feedback() const { return feedback_.size() > 0; }
+  /// The compensator of with_compensator, if any.
+  const std::optional<BasicCompensator<Scalar>>& compensator() const { return compensator_; }
+  /// Whether some feedback acts beyond the chain's joints: static gains that do not fold into a
+  /// joint (output_feedback() is not empty) or a compensator. Then the closed loop is the bordered
+  /// block system, not the chain alone.
+  bool has_output_feedback() const { return feedback_.size() > 0 || compensator_.has_value(); }
 
   /// The points of the chain where deflection and slope sensors read the state.
   const std::vector<detail::ChainPoint<Scalar>>& measurement_points() const { return points_; }
@@ -126,6 +150,7 @@ class BasicPlant {
   std::vector<actuator_type> actuators_;
   std::vector<detail::ChainPoint<Scalar>> points_, loads_;
   GainMatrix feedback_;  // m x p, or empty
+  std::optional<BasicCompensator<Scalar>> compensator_;
 };
 
 using Plant = BasicPlant<double>;
@@ -165,24 +190,51 @@ Complex<Scalar> output(const BlockSystem<Scalar>& sys, const BasicSensor<Scalar>
   return coefficient * x(unknown);
 }
 
-/// The block system of the plant's chain at s, cut at every measurement point and load. With
-/// output feedback (BasicPlant::with_output_feedback) the loads are always there and A(s)
-/// carries B K C(s): the equations of u = -K y.
+/// The feedback around the plant at s as one complex m x p gain, u = -H(s) y: the static gains
+/// that do not fold into a joint plus the compensator's C (sI - A)^{-1} B. Empty when there is
+/// none; `compensator_singular` is set (and the compensator's part left out) where sI - A is
+/// exactly singular.
 template <class Scalar>
-BlockSystem<Scalar> block_system(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, bool with_loads = true) {
+ComplexMatrix<Scalar> feedback_gain(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, bool* compensator_singular = nullptr,
+                                    Complex<Scalar>* compensator_determinant = nullptr) {
+  using C = Complex<Scalar>;
+  if (compensator_singular) *compensator_singular = false;
+  if (compensator_determinant) *compensator_determinant = C(1);
+  if (!plant.has_output_feedback()) return {};
+  ComplexMatrix<Scalar> h = ComplexMatrix<Scalar>::Zero(plant.inputs(), plant.outputs());
+  if (plant.output_feedback().size() > 0) h += plant.output_feedback().template cast<C>();
+  if (const auto& c = plant.compensator()) {
+    const auto at = c->evaluate(s);
+    if (compensator_determinant) *compensator_determinant = at.determinant;
+    if (at.singular) {
+      if (compensator_singular) *compensator_singular = true;
+    } else {
+      h += at.gain;
+    }
+  }
+  return h;
+}
+
+/// The block system of the plant's chain at s, cut at every measurement point and load. With
+/// feedback beyond the joints (BasicPlant::has_output_feedback) the loads are always there and
+/// A(s) carries B H(s) C(s): the equations of u = -H(s) y (feedback_gain). `gain`, when given,
+/// is H(s) already evaluated.
+template <class Scalar>
+BlockSystem<Scalar> block_system(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, bool with_loads = true,
+                                 const ComplexMatrix<Scalar>* gain = nullptr) {
   BlockSystem<Scalar> sys(plant.chain(), s, plant.measurement_points(),
                           with_loads || plant.has_output_feedback() ? plant.load_points() : std::vector<ChainPoint<Scalar>>{});
   if (!plant.has_output_feedback()) return sys;
   using Piece = typename BlockSystem<Scalar>::Piece;
-  const auto& k = plant.output_feedback();
+  const ComplexMatrix<Scalar> k = gain ? *gain : feedback_gain(plant, s);
   for (int a = 0; a < plant.inputs(); ++a) {
     const auto& act = plant.actuators()[static_cast<std::size_t>(a)];
     const auto [row, b] = sys.input_entry(act.kind == ActuatorKind::joint_torque ? Piece::joint : Piece::load, act.element,
                                           act.position);
     for (int i = 0; i < plant.outputs(); ++i) {
-      if (k(a, i) == Scalar(0)) continue;
+      if (k(a, i) == Complex<Scalar>(0)) continue;
       const auto [column, c] = output_entry(sys, plant.sensors()[static_cast<std::size_t>(i)]);
-      sys.add_coupling(row, column, b * k(a, i) * c);  // A x - B u = 0 with u = -K C x
+      sys.add_coupling(row, column, b * k(a, i) * c);  // A x - B u = 0 with u = -H C x
     }
   }
   return sys;

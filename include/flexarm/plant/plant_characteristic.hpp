@@ -29,11 +29,52 @@ namespace flexarm {
 
 namespace detail {
 
-/// det(A(s) + B K C(s)) of the plant's block system, columns in chain order (banded()).
+/// det of the dense bordered system [A(s) + B K C(s), B_u C_c; -B_c C(s), sI - A_c] (columns of
+/// A in chain order, as banded()): the compensator's closed loop where sI - A_c is exactly
+/// singular and its H(s) cannot be formed (plant/compensator.hpp). O(size^3): a fallback only.
 template <class Scalar>
-ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
-  return block_system(plant, s).factorize().determinant();
+ScaledComplex<Scalar> bordered_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
+  using C = Complex<Scalar>;
+  using std::abs;
+  using std::log;
+  using Piece = typename BlockSystem<Scalar>::Piece;
+  ComplexMatrix<Scalar> k = ComplexMatrix<Scalar>::Zero(plant.inputs(), plant.outputs());
+  if (plant.output_feedback().size() > 0) k = plant.output_feedback().template cast<C>();
+  const auto sys = block_system(plant, s, true, &k);
+  const auto& comp = *plant.compensator();
+  const int n = sys.size(), q = comp.states();
+  ComplexMatrix<Scalar> m = ComplexMatrix<Scalar>::Zero(n + q, n + q);
+  const ComplexMatrix<Scalar> a = sys.matrix();
+  for (int u = 0; u < n; ++u) m.col(sys.chain_column(u)).head(n) = a.col(u);
+  for (int j = 0; j < plant.inputs(); ++j) {
+    const auto& act = plant.actuators()[static_cast<std::size_t>(j)];
+    const auto [row, b] = sys.input_entry(act.kind == ActuatorKind::joint_torque ? Piece::joint : Piece::load, act.element,
+                                          act.position);
+    for (int x = 0; x < q; ++x) m(row, n + x) += b * comp.C(j, x);  // A x + B u = 0 with u = -C_c x_c
+  }
+  for (int i = 0; i < plant.outputs(); ++i) {
+    const auto [column, c] = output_entry(sys, plant.sensors()[static_cast<std::size_t>(i)]);
+    for (int x = 0; x < q; ++x) m(n + x, sys.chain_column(column)) -= comp.B(x, i) * c;  // (sI - A_c) x_c - B_c y = 0
+  }
+  m.bottomRightCorner(q, q) = -comp.A.template cast<C>();
+  m.bottomRightCorner(q, q).diagonal().array() += s;
+  const Eigen::PartialPivLU<ComplexMatrix<Scalar>> lu(m);
+  ScaledComplex<Scalar> det{C(static_cast<Scalar>(lu.permutationP().determinant())), Scalar(0)};
+  for (int d = 0; d < n + q; ++d) {
+    const C pivot = lu.matrixLU()(d, d);
+    if (pivot == C(0)) return {C(0), Scalar(0)};
+    det.mantissa *= pivot / abs(pivot);
+    det.log_scale += log(abs(pivot));
+  }
+  return det;
 }
+
+/// det(A(s) + B H(s) C(s)) det(sI - A_c) of the plant's bordered block system (columns in chain
+/// order, as banded()), H the feedback gain at s (feedback_gain), and, if `residual` is given,
+/// closed_loop_residual of the same factorisation.
+template <class Scalar>
+ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s,
+                                              Scalar* residual = nullptr);
 
 /// |e| / (max |A_ij| |A^-1 e|), e all ones, from a factorisation `lu` of `sys`: a lower estimate
 /// of sigma_min(A) / |A| from one step of inverse iteration, in [0, ~1], 0 where A is exactly
@@ -49,11 +90,31 @@ Scalar closed_loop_residual(const BlockSystem<Scalar>& sys, const typename Block
   return Scalar(1) / (sys.max_abs_entry() * size);
 }
 
+template <class Scalar>
+ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, Scalar* residual) {
+  bool singular = false;
+  Complex<Scalar> compensator_det(1);
+  const ComplexMatrix<Scalar> gain = feedback_gain(plant, s, &singular, &compensator_det);
+  if (singular) {
+    // at an eigenvalue of A_c exactly: the dense bordered system (its residual: not estimated,
+    // reported as 1, the worst; a point of measure zero that a search does not converge to)
+    if (residual) *residual = Scalar(1);
+    return bordered_determinant(plant, s);
+  }
+  const auto sys = block_system(plant, s, true, &gain);
+  const auto lu = sys.factorize();  // one factorisation for the value and the residual
+  ScaledComplex<Scalar> det = lu.determinant();
+  det.mantissa *= compensator_det;
+  if (residual) *residual = closed_loop_residual(sys, lu);
+  return det;
+}
+
 /// The same at s, for the search's residual of each root.
 template <class Scalar>
 Scalar closed_loop_residual(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
-  const auto sys = block_system(plant, s);
-  return closed_loop_residual(sys, sys.factorize());
+  Scalar residual = 0;
+  closed_loop_determinant(plant, s, &residual);
+  return residual;
 }
 
 }  // namespace detail
@@ -61,18 +122,19 @@ Scalar closed_loop_residual(const BasicPlant<Scalar>& plant, const Complex<Scala
 /// \brief The characteristic function of the plant's closed loop at s, zero exactly at its
 /// eigenvalues.
 ///
-/// Without output feedback beyond the joints (BasicPlant::has_output_feedback) this is the
-/// chain's characteristic (chain/characteristic.hpp); with it, the determinant of the block
-/// system A(s) + B K C(s) and its residual as detail::closed_loop_residual.
+/// Without feedback beyond the joints (BasicPlant::has_output_feedback) this is the chain's
+/// characteristic (chain/characteristic.hpp); with it, the determinant of the block system
+/// A(s) + B H(s) C(s) times det(sI - A_c) for a compensator (plant/compensator.hpp), and its
+/// residual as detail::closed_loop_residual.
 /// \param plant the plant, with any feedback closed around it (BasicPlant::with_output_feedback)
 /// \param s the Laplace variable (1/time), finite
 /// \return the value (scaled) and the dimensionless residual at s
 template <class Scalar>
 CharacteristicValue<Scalar> characteristic(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
   if (!plant.has_output_feedback()) return characteristic(plant.chain(), s);
-  const auto sys = detail::block_system(plant, s);
-  const auto lu = sys.factorize();  // one factorisation for the value and the residual
-  return {lu.determinant(), detail::closed_loop_residual(sys, lu)};
+  Scalar residual = 0;
+  const auto det = detail::closed_loop_determinant(plant, s, &residual);
+  return {det, residual};
 }
 
 /// \brief The first N eigenvalues of the plant's closed loop by magnitude, certified by an

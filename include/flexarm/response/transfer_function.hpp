@@ -17,9 +17,6 @@
 
 namespace flexarm {
 
-template <class Scalar>
-using ComplexMatrix = Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>;
-
 namespace detail {
 
 /// G(s), or nothing when s is an eigenvalue of the chain to working precision (the block
