@@ -85,7 +85,8 @@ add_library(flexarm_io
   src/io/report_json.cpp
   src/io/sizing_json.cpp
   src/io/design_report_json.cpp
-  src/io/robustness_json.cpp)
+  src/io/robustness_json.cpp
+  src/io/response_json.cpp)
 add_library(flexarm::io ALIAS flexarm_io)
 set_target_properties(flexarm_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(flexarm_io PUBLIC flexarm nlohmann_json::nlohmann_json)

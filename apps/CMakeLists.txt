@@ -5,7 +5,10 @@ add_executable(flexarm_design
   flexarm_design/analyze_command.cpp
   flexarm_design/design_command.cpp
   flexarm_design/sizing_command.cpp
-  flexarm_design/robustness_command.cpp)
+  flexarm_design/robustness_command.cpp
+  flexarm_design/response_common.cpp
+  flexarm_design/response_command.cpp
+  flexarm_design/simulate_command.cpp)
 target_link_libraries(flexarm_design PRIVATE flexarm::io)
 target_compile_definitions(flexarm_design PRIVATE FLEXARM_VERSION="${PROJECT_VERSION}")
 flexarm_project_warnings(flexarm_design)

@@ -17,5 +17,9 @@ int run_design(const std::vector<std::string>& args);
 int run_sizing(const std::vector<std::string>& args);
 /// `flexarm_design robustness SPEC.json [options]`: the designed gains over payload and parameter ranges.
 int run_robustness(const std::vector<std::string>& args);
+/// `flexarm_design response SPEC.json [options]`: exact and modal G(j omega) over a frequency grid.
+int run_response(const std::vector<std::string>& args);
+/// `flexarm_design simulate SPEC.json [options]`: the exact time response to the spec's "simulate" input.
+int run_simulate(const std::vector<std::string>& args);
 
 }  // namespace flexarm::cli

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief flexarm_design: dispatches `analyze | design | sizing | robustness`; a bare spec file means design.
+/// \brief flexarm_design: dispatches `analyze | design | sizing | robustness | response | simulate`; a bare spec file means design.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -21,14 +21,16 @@ std::string general_usage() {
        "       flexarm_design --help | --version\n"
        "\n"
        "Controller design for flexible arms (Book & Majette 1983): exact transfer-matrix models,\n"
-       "their eigenvalues and the model-update design loop. SPEC.json is described in\n"
-       "docs/spec_schema.md; \"-\" reads the spec from standard input.\n"
+       "their eigenvalues, the model-update design loop, and exact frequency and time responses.\n"
+       "SPEC.json is described in docs/spec_schema.md; \"-\" reads the spec from standard input.\n"
        "\n"
        "commands:\n"
        "  analyze   eigenvalues (certified count), damping, residuals, mode shapes\n"
        "  design    the model-update design loop of sec. 4 (needs a \"design\" section)\n"
        "  sizing    the strength/stiffness sizing study of sec. 2\n"
        "  robustness  the designed gains over the payload and parameter ranges of the spec\n"
+       "  response  exact G(j omega) over a frequency grid, the modal model's beside it (JSON or --csv)\n"
+       "  simulate  exact time response to a step, impulse, ramp, smooth move or joint command (JSON or --csv)\n"
        "\n"
        "common options: --output/-o FILE, --quiet/-q, --help/-h; see flexarm_design <command> --help\n"
        "exit status: 0 success, 1 ran but the specification was not met, 2 bad input or error\n";
@@ -54,13 +56,15 @@ int dispatch(const std::vector<std::string>& args) {
   if (first == "design") return run_design(rest);
   if (first == "sizing") return run_sizing(rest);
   if (first == "robustness") return run_robustness(rest);
+  if (first == "response") return run_response(rest);
+  if (first == "simulate") return run_simulate(rest);
   // a bare spec (or options followed by one) is the design command; a word that is neither a
   // command nor a plausible spec file is most likely a mistyped command
   const bool looks_like_file = first == "-" || first[0] == '-' || first.find('.') != std::string::npos ||
                                first.find('/') != std::string::npos;
   if (!looks_like_file)
     throw invalid_argument("'" + one_line(first) +
-                           "': unknown command (expected analyze, design, sizing or robustness, or a spec file; see " +
+                           "': unknown command (expected analyze, design, sizing, robustness, response or simulate, or a spec file; see " +
                            program_name() + " --help)");
   return run_design(args);
 }

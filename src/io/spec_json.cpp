@@ -23,6 +23,7 @@
 
 #include "json_reader.hpp"
 #include "json_values.hpp"
+#include "response_parts.hpp"
 
 namespace flexarm {
 namespace {
@@ -224,7 +225,8 @@ std::string stem_of(const std::string& origin) {
 
 ArmSpec parse_root(const json& root, const std::string& origin) {
   if (!root.is_object()) fail(origin, "expected a JSON object at the top level, got " + type_of(root));
-  const Object o(root, "", {"name", "chain", "boundary", "sensors", "actuators", "analysis", "design", "robustness"});
+  const Object o(root, "", {"name", "chain", "boundary", "sensors", "actuators", "analysis", "design", "robustness",
+                                "response", "simulate"});
 
   const std::string name = o.string_or("name", stem_of(origin));
   const std::string description = o.string_or("description", "");
@@ -274,8 +276,13 @@ ArmSpec parse_root(const json& root, const std::string& origin) {
     if (sensors.empty()) fail("/sensors", "a spec with a design section needs at least one sensor");
   }
   // the ports were checked in document order above; the plant holds them with the chain
-  return ArmSpec{name, description, Plant(std::move(chain), std::move(sensors), std::move(actuators), "/"), analysis,
-                 std::move(design)};
+  ArmSpec spec{name, description, Plant(std::move(chain), std::move(sensors), std::move(actuators), "/"), analysis,
+               std::move(design)};
+  // the objects of `flexarm_design response` and `simulate` are checked with the rest of the spec
+  // (response_json.cpp) and kept out of ArmSpec, as "robustness" is
+  if (const json* jr = o.find("response")) parse_response(*jr, "/response", spec);
+  if (const json* js = o.find("simulate")) parse_simulate(*js, "/simulate", spec);
+  return spec;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -320,6 +327,10 @@ J element_json(const Element& e) {
 }
 
 }  // namespace
+
+namespace io_detail {
+Sensor parse_sensor_object(const json& j, const std::string& pointer) { return parse_sensor(j, pointer); }
+}  // namespace io_detail
 
 ArmSpec parse_spec(const std::string& text, const std::string& origin) {
   return parse_root(parse_document(text, origin, SpecLimits::max_nesting), origin);

@@ -1,0 +1,352 @@
+// SPDX-License-Identifier: MIT
+// `flexarm_design response` and `flexarm_design simulate`, run as a user would
+// (FLEXARM_DESIGN_EXE) on examples/specs/case2_response.json (Table 4-1's case 2 with a
+// "response" and a "simulate" object), checked against what the test computes itself: the exact
+// G(j omega) of the same closed loop, the static value 1/(k + kp), the initial slope 1/kv, the
+// early-time law of two Euler-Bernoulli beams meeting at the joint, and CSV against JSON.
+#include <catch2/catch.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "flexarm/io/spec.hpp"
+#include "flexarm/modal/modal_model.hpp"
+#include "flexarm/response/transfer_function.hpp"
+
+namespace fs = std::filesystem;
+using flexarm::complex;
+
+namespace {
+
+const std::string kExe = FLEXARM_DESIGN_EXE;
+const fs::path kSource = FLEXARM_SOURCE_DIR;
+const fs::path kCase2 = kSource / "examples/specs/case2_response.json";
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+/// Runs flexarm_design with `args` (already quoted); stdout and stderr captured in files.
+Outcome run_cli(const std::string& args) {
+  static int counter = 0;
+  const fs::path capture =
+      fs::temp_directory_path() / ("flexarm_response_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::string out = capture.string() + ".out", err = capture.string() + ".err";
+  const std::string cmd = shell_quote(kExe) + " " + args + " >" + shell_quote(out) + " 2>" + shell_quote(err);
+  const int rc = std::system(cmd.c_str());
+  Outcome r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+void require_binary() {
+  INFO("FLEXARM_DESIGN_EXE = '" << kExe << "' (empty: the flexarm_design target was not configured)");
+  REQUIRE_FALSE(kExe.empty());
+  REQUIRE(fs::is_regular_file(kExe));
+}
+
+/// The rows of a CSV text (header first), each split at commas; an empty field stays "".
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::string field;
+    std::istringstream l(line);
+    while (std::getline(l, field, ',')) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.push_back("");
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+/// A JSON number as the CSV writes it back: exactly the same double, or "" for null.
+bool same_number(const std::string& csv, const nlohmann::json& j) {
+  if (j.is_null()) return csv.empty();
+  return !csv.empty() && std::strtod(csv.c_str(), nullptr) == j.get<double>();
+}
+
+/// The designed closed loop of case 2 rebuilt from the spec and the gains the CLI reports.
+flexarm::Plant closed_loop(const nlohmann::json& report) {
+  const flexarm::ArmSpec spec = flexarm::load_spec(kCase2.string());
+  const double kp = report.at("design").at("position_gain").get<double>();
+  const double kv = report.at("design").at("velocity_gain").get<double>();
+  return spec.plant.with_joint_gains(1, kp, kv);
+}
+
+}  // namespace
+
+TEST_CASE("response CLI: the designed case-2 loop's G(j omega) is the exact transfer function at the same omega",
+          "[apps][cli][response]") {
+  require_binary();
+  const Outcome r = run_cli("response -q " + shell_quote(kCase2.string()));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("command") == "response");
+  CHECK(j.at("loop") == "designed");
+  CHECK(j.at("design").at("specification_met") == true);
+  CHECK(j.at("sensors") == nlohmann::json::array({"joint_angle at element 1", "joint_rate at element 1"}));
+  const auto& w = j.at("frequencies");
+  REQUIRE(w.size() == 101);
+  CHECK(w.front().get<double>() == 0.01);
+  CHECK(w.back().get<double>() == 1000.0);
+  CHECK(j.at("singular_frequencies").empty());  // a damped loop has no eigenvalue on the axis
+  REQUIRE(j.at("model").at("certificate").at("certified") == true);
+  REQUIRE(j.at("responses").size() == 2);
+
+  const flexarm::Plant plant = closed_loop(j);
+  // the designed gains reproduce the targets' closed loop; its static compliance is 1/(k + kp)
+  const double kp = j.at("design").at("position_gain").get<double>();
+  const auto& angle = j.at("responses").at(0);
+  const auto& rate = j.at("responses").at(1);
+  Eigen::VectorXcd lambdas(static_cast<Eigen::Index>(j.at("model").at("eigenvalues").size()));
+  for (std::size_t e = 0; e < j.at("model").at("eigenvalues").size(); ++e) {
+    const auto& l = j.at("model").at("eigenvalues").at(e);
+    lambdas(static_cast<Eigen::Index>(e)) = complex(l.at(0).get<double>(), l.at(1).get<double>());
+  }
+  const auto model = flexarm::build_modal_model(plant, lambdas, flexarm::FitOptions{});
+  double worst_exact = 0, worst_model = 0, worst_identity = 0, worst_difference = 0;
+  for (std::size_t f = 0; f < w.size(); ++f) {
+    const complex s(0, w.at(f).get<double>());
+    const auto g = flexarm::transfer_function(plant, s);
+    const complex ga(angle.at("exact").at("re").at(f).get<double>(), angle.at("exact").at("im").at(f).get<double>());
+    const complex gr(rate.at("exact").at("re").at(f).get<double>(), rate.at("exact").at("im").at(f).get<double>());
+    const complex na(angle.at("model").at("re").at(f).get<double>(), angle.at("model").at("im").at(f).get<double>());
+    worst_exact = std::max({worst_exact, std::abs(ga - g(0, 0)) / std::abs(g(0, 0)), std::abs(gr - g(1, 0)) / std::abs(g(1, 0))});
+    worst_model = std::max(worst_model, std::abs(na - model.transfer_function(s)(0, 0)) / std::abs(na));
+    // two sensors of one joint: the rate is s times the angle, G_rate = j omega G_angle
+    worst_identity = std::max(worst_identity, std::abs(gr - s * ga) / std::abs(gr));
+    worst_difference = std::max(worst_difference, std::abs(angle.at("relative_difference").at(f).get<double>() -
+                                                           std::abs(na - ga) / std::abs(ga)));
+  }
+  // The CLI and this test evaluate the same banded solve at the same omega and gains (JSON
+  // numbers are the shortest decimals that read back exactly), compiled separately (another
+  // translation unit, its own extern templates and vectorisation): a few ulps per entry, far
+  // below 1e-12. The modal model is a least-squares fit of B over 8 sample points: its rounding
+  // is the fit's conditioning times eps, 1e-10 leaves room for that.
+  CHECK(worst_exact <= 1e-12);
+  CHECK(worst_model <= 1e-10);
+  CHECK(worst_identity <= 1e-12);
+  CHECK(worst_difference <= 1e-12);
+  // at omega = 0.01 (100 x below the dominant pair's 1.92) G is the static compliance 1/(k + kp)
+  // to O(omega kv / (k + kp)) = 1e-2 relative
+  const double g0 = angle.at("exact").at("re").at(0).get<double>();
+  CHECK(std::abs(g0 * (1e-6 + kp) - 1) <= 2e-2);
+  INFO("max relative difference " << j.at("max_relative_difference"));
+  WARN("response CLI: exact G vs transfer_function " << worst_exact << ", modal G vs build_modal_model " << worst_model
+                                                     << ", G_rate - j omega G_angle " << worst_identity);
+}
+
+TEST_CASE("response CLI: --csv has the JSON's numbers, one row per frequency; the grid from the command line",
+          "[apps][cli][response]") {
+  require_binary();
+  const std::string spec = shell_quote(kCase2.string());
+  const Outcome js = run_cli("response -q --points 9 --loop spec " + spec);
+  const Outcome cs = run_cli("response -q --points 9 --loop spec --csv " + spec);
+  INFO(js.err << cs.err);
+  REQUIRE(js.status == 0);
+  REQUIRE(cs.status == 0);
+  const auto j = nlohmann::json::parse(js.out);
+  CHECK(j.at("loop") == "spec");
+  CHECK_FALSE(j.contains("design"));
+  const auto rows = csv_rows(cs.out);
+  REQUIRE(rows.size() == 10);  // header + 9 frequencies
+  REQUIRE(rows[0].size() == 11);
+  CHECK(rows[0][0] == "omega");
+  CHECK(rows[0][1] == "exact_re_0_0");
+  CHECK(rows[0][10] == "relative_difference_1_0");
+  for (std::size_t f = 0; f < 9; ++f) {
+    const auto& row = rows[f + 1];
+    REQUIRE(row.size() == 11);
+    CHECK(same_number(row[0], j.at("frequencies").at(f)));
+    for (std::size_t e = 0; e < 2; ++e) {
+      const auto& x = j.at("responses").at(e);
+      CHECK(same_number(row[1 + 5 * e], x.at("exact").at("re").at(f)));
+      CHECK(same_number(row[2 + 5 * e], x.at("exact").at("im").at(f)));
+      CHECK(same_number(row[3 + 5 * e], x.at("model").at("re").at(f)));
+      CHECK(same_number(row[4 + 5 * e], x.at("model").at("im").at(f)));
+      CHECK(same_number(row[5 + 5 * e], x.at("relative_difference").at(f)));
+    }
+  }
+  // the spec's own plant (joint spring 1e-6, no damping): the modal model of its first pair
+  // (the nearly rigid rotation at 0.0049 rad/s) is its G at 0.01 rad/s within 1e-4 (the omitted
+  // modes' static share, measured 5.5e-6)
+  CHECK(j.at("responses").at(0).at("relative_difference").at(0).get<double>() <= 1e-4);
+
+  const Outcome grid = run_cli("response -q --start 0.1 --stop 10 --points 3 " +
+                               shell_quote((kSource / "examples/specs/case2_flexible.json").string()));
+  INFO(grid.err);
+  REQUIRE(grid.status == 0);
+  const auto g = nlohmann::json::parse(grid.out);
+  REQUIRE(g.at("frequencies").size() == 3);
+  CHECK(g.at("frequencies").at(0).get<double>() == 0.1);
+  CHECK(std::abs(g.at("frequencies").at(1).get<double>() - 1.0) <= 4e-16);  // 0.1 * 100^(1/2), rounded
+  CHECK(g.at("frequencies").at(2).get<double>() == 10.0);
+}
+
+TEST_CASE("simulate CLI: a torque step at the joint of the designed case-2 loop settles at 1/(k + kp)",
+          "[apps][cli][simulate]") {
+  require_binary();
+  const Outcome r = run_cli("simulate -q " + shell_quote(kCase2.string()));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("command") == "simulate");
+  CHECK(j.at("certified") == true);
+  CHECK(j.at("status") == "converged");
+  CHECK(j.at("poles_used").get<int>() >= 40);
+  CHECK(j.at("poles").size() == j.at("poles_used").get<std::size_t>());
+  CHECK(j.at("input").at("kind") == "step");
+  const auto& outputs = j.at("outputs");
+  REQUIRE(outputs.size() == 4);  // the spec's angle and rate, then the tip and the root moment
+  CHECK(outputs.at(2).at("name") == "tip deflection");
+  CHECK(outputs.at(3).at("name") == "root moment");
+  const auto& t = j.at("times");
+  REQUIRE(t.size() == 401);
+  CHECK(t.back().get<double>() == 20.0);
+
+  const double k = 1e-6, kp = j.at("design").at("position_gain").get<double>();
+  const double theta = outputs.at(0).at("values").back().get<double>();
+  const double tip = outputs.at(2).at("values").back().get<double>();
+  // Statically the outer beam (free end) carries no moment: the joint spring k + kp balances the
+  // unit torque, theta = 1/(k + kp), the outer beam turns rigidly, and the tip moves by
+  // -0.5 theta (psi = -dw/dz, types.hpp). The expansion's static value is exact; at t = 20 the
+  // dominant pair (decay 1.36) is gone, but the fourth closed-loop pair (61.7 rad/s, damping
+  // ratio 1.1e-4, decay 0.0067) still rings; its share of the angle is ~3e-6 relative and of the
+  // tip ~1.4e-5 (measured): 1e-5 and 5e-5 leave room for it.
+  CHECK(std::abs(theta * (k + kp) - 1) <= 1e-5);
+  CHECK(std::abs(-2 * tip * (k + kp) - 1) <= 5e-5);
+  // the angle starts from 0: the expansion's value at t = 0 is -e_0, the ringing the error
+  // estimate names (docs/time_response.md), small against the static value
+  const double theta0 = outputs.at(0).at("values").at(0).get<double>();
+  CHECK(std::abs(theta0) <= outputs.at(0).at("error_estimate").get<double>() * (1 + 1e-12));
+  CHECK(std::abs(theta0) <= 1e-4);
+}
+
+TEST_CASE("simulate CLI: the joint angle starts with the slope 1/kv and the two-beam early-time law",
+          "[apps][cli][simulate]") {
+  require_binary();
+  const std::string spec = shell_quote(kCase2.string());
+  // the first millisecond, with 40 and with 80 poles
+  const Outcome r40 = run_cli("simulate -q --horizon 0.001 --points 2 --poles 40 " + spec);
+  const Outcome r80 = run_cli("simulate -q --horizon 0.001 --points 2 --poles 80 " + spec);
+  INFO(r40.err << r80.err);
+  REQUIRE(r40.status == 0);
+  REQUIRE(r80.status == 0);
+  const auto j40 = nlohmann::json::parse(r40.out), j80 = nlohmann::json::parse(r80.out);
+  const double kv = j80.at("design").at("velocity_gain").get<double>();
+  // At high frequency the joint's damper kv s dominates the beams' impedance (~ sqrt(s)): a torque
+  // step first turns the joint at the rate 1/kv (the joint rate jumps to 1/kv at t = 0+). The
+  // expansion's rate at t = 0 is e_0, which misses the omitted modes' share of that jump; it
+  // falls like N^-2 (measured 1.7e-3 at 40 poles, 4.4e-4 at 80): within 1e-3 at 80 poles, and
+  // smaller than at 40.
+  const double rate40 = j40.at("outputs").at(1).at("values").at(0).get<double>();
+  const double rate80 = j80.at("outputs").at(1).at("values").at(0).get<double>();
+  CHECK(std::abs(rate80 * kv - 1) <= 1e-3);
+  CHECK(std::abs(rate80 * kv - 1) < std::abs(rate40 * kv - 1) / 2);
+  // The angle itself at t = 1e-3: G(s) = 1/(kv s + k + kp + Z(s)) with Z(s) = sqrt(s) / c the
+  // end-moment impedance of the two beams meeting at the joint, semi-infinite while no wave has
+  // come back from the ends (t << L^2 sqrt(mu / EI) = 0.25): each end turns by sqrt(2) M / sqrt(s)
+  // for EI = mu = 1, so c = 2 sqrt(2). Then G = 1/(kv s) - Z/(kv s)^2 + Z^2/(kv s)^3 - ..., and the
+  // step response theta = t/kv - (4 / (3 sqrt(pi))) t^{3/2} / (c kv^2) + t^2 / (2 c^2 kv^3) - ...
+  // The two-term law must hold to the size of the third term (5.4e-5 at t = 1e-3, twice that
+  // allowed) plus the expansion's error estimate; the second term (7.6e-4) is far above that, so
+  // a wrong c or a wrong sign fails.
+  const double pi = 3.14159265358979323846, c = 2 * std::sqrt(2.0), t = 1e-3;
+  const double theta = j80.at("outputs").at(0).at("values").at(1).get<double>();
+  const double two_terms = t / kv - 4 / (3 * std::sqrt(pi)) * std::pow(t, 1.5) / (c * kv * kv);
+  const double third = t * t / (2 * c * c * kv * kv * kv);
+  const double estimate = j80.at("outputs").at(0).at("error_estimate").get<double>();
+  INFO("theta(1e-3) = " << theta << ", two-term law " << two_terms << ", third term " << third << ", estimate " << estimate);
+  CHECK(std::abs(theta - two_terms) <= 2 * third + estimate);
+  CHECK(std::abs(theta - t / kv) > 4 * third);  // the second term is really there
+}
+
+TEST_CASE("simulate CLI: --csv has the JSON's numbers, one row per time", "[apps][cli][simulate]") {
+  require_binary();
+  const std::string spec = shell_quote(kCase2.string());
+  const Outcome js = run_cli("simulate -q --loop spec --horizon 2 --points 11 " + spec);
+  const Outcome cs = run_cli("simulate -q --loop spec --horizon 2 --points 11 --csv " + spec);
+  INFO(js.err << cs.err);
+  REQUIRE(js.status == 0);
+  REQUIRE(cs.status == 0);
+  const auto j = nlohmann::json::parse(js.out);
+  CHECK(j.at("loop") == "spec");
+  const auto rows = csv_rows(cs.out);
+  REQUIRE(rows.size() == 12);
+  CHECK(rows[0] == std::vector<std::string>{"t", "y0", "y1", "y2", "y3"});
+  for (std::size_t k = 0; k < 11; ++k) {
+    REQUIRE(rows[k + 1].size() == 5);
+    CHECK(same_number(rows[k + 1][0], j.at("times").at(k)));
+    for (std::size_t i = 0; i < 4; ++i) CHECK(same_number(rows[k + 1][i + 1], j.at("outputs").at(i).at("values").at(k)));
+  }
+}
+
+TEST_CASE("response and simulate CLI: bad input exits 2 with one line naming the field", "[apps][cli][response][simulate]") {
+  require_binary();
+  const std::string case2 = shell_quote(kCase2.string());
+  const std::string plain = shell_quote((kSource / "examples/specs/case2_flexible.json").string());
+  const std::string bad = (kSource / "tests/data/bad").string() + "/";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"simulate " + plain, "/simulate: missing field"},
+      {"response " + plain, "/response/frequencies: missing field"},
+      {"response " + plain + " --start 1", "--stop: needed"},
+      {"response " + case2 + " --points 1", "--points: must be at least 2"},
+      {"response " + case2 + " --spacing cubic", "--spacing: expected log or linear, got 'cubic'"},
+      {"response " + case2 + " --loop closed", "--loop: expected spec or designed, got 'closed'"},
+      {"response " + case2 + " --model-order 0", "--model-order: must be at least 1"},
+      {"simulate " + case2 + " --horizon -1", "--horizon: must be positive"},
+      {"simulate " + case2 + " --points 0", "--points: must be at least 2"},
+      {"simulate " + case2 + " --remainder-order 9", "--remainder-order: must be at most 8"},
+      {"simulate " + shell_quote(bad + "simulate_negative_horizon.json"), "/simulate/horizon: must be positive"},
+      {"simulate " + shell_quote(bad + "simulate_zero_points.json"), "/simulate/points: must be at least 2"},
+      {"simulate " + shell_quote(bad + "simulate_unknown_output.json"), "/simulate/outputs/0/type: unknown sensor type \"tip_deflection\""},
+      {"response " + shell_quote(bad + "response_zero_points.json"), "/response/frequencies/points: must be at least 2"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const Outcome r = run_cli(c.args);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("flexarm_design: error: " + c.message, 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  for (const std::string help : {"response --help", "simulate -h"}) {
+    const Outcome r = run_cli(help);
+    CHECK(r.status == 0);
+    CHECK(r.out.rfind("usage: flexarm_design " + help.substr(0, help.find(' ')), 0) == 0);
+  }
+}
