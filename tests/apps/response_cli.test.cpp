@@ -350,3 +350,29 @@ TEST_CASE("response and simulate CLI: bad input exits 2 with one line naming the
     CHECK(r.out.rfind("usage: flexarm_design " + help.substr(0, help.find(' ')), 0) == 0);
   }
 }
+
+TEST_CASE("response and simulate CLI: a designed loop that does not meet its specification exits 1, report written",
+          "[apps][cli][response][simulate]") {
+  require_binary();
+  // tip_deflection_link converges on its targets but fails the verdict (its design exits 1 too)
+  const fs::path source = kSource / "examples/specs/tip_deflection_link.json";
+  const Outcome r = run_cli("response -q --loop designed --start 0.1 --stop 10 --points 3 " + shell_quote(source.string()));
+  INFO(r.err);
+  CHECK(r.status == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("design").at("specification_met") == false);
+  CHECK(j.at("responses").at(0).at("exact").at("re").size() == 3);
+
+  const fs::path spec = fs::temp_directory_path() / ("flexarm_response_cli_" + std::to_string(::getpid()) + "_unmet.json");
+  auto doc = nlohmann::json::parse(slurp(source));
+  doc["simulate"] = {{"input", {{"kind", "smooth_step"}, {"duration", 1.0}}}, {"horizon", 2.0}, {"points", 5}, {"loop", "designed"}};
+  std::ofstream(spec) << doc.dump();
+  const Outcome s = run_cli("simulate -q " + shell_quote(spec.string()));
+  fs::remove(spec);
+  INFO(s.err);
+  CHECK(s.status == 1);
+  const auto k = nlohmann::json::parse(s.out);
+  CHECK(k.at("certified") == true);  // the poles are fine: the exit status is the design's verdict
+  CHECK(k.at("design").at("specification_met") == false);
+  CHECK(k.at("outputs").at(0).at("values").size() == 5);
+}
