@@ -5,6 +5,7 @@
 /// quasi-static remainder) to the input of the spec's "simulate" object.
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "flexarm/io/simulate_spec.hpp"
+#include "flexarm/response/step_summary.hpp"
 #include "flexarm/response/time_response.hpp"
 #include "response_common.hpp"
 
@@ -53,6 +55,29 @@ nlohmann::ordered_json input_json(const SimulateInput& in, const Plant& plant) {
   if (in.kind == SimulateInput::Kind::ramp) j["slope"] = in.slope;
   else j["amplitude"] = in.amplitude;
   if (in.kind == SimulateInput::Kind::smooth_step || in.kind == SimulateInput::Kind::joint_command) j["duration"] = in.duration;
+  return j;
+}
+
+/// The value of the input after its last piece began (a constant for step, smooth_step and
+/// joint_command; nothing for an impulse or a ramp, whose response does not settle at a value).
+std::optional<double> final_input(const SimulateInput& in, const InputSignal& u) {
+  if (in.kind == SimulateInput::Kind::impulse || in.kind == SimulateInput::Kind::ramp) return std::nullopt;
+  const auto& last = u.pieces.back().taylor;
+  for (std::size_t n = 1; n < last.size(); ++n)
+    if (last[n] != 0) return std::nullopt;
+  return last.empty() ? 0.0 : last[0];
+}
+
+nlohmann::ordered_json summary_json(const StepSummary<double>& s) {
+  auto number = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); };
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["final_value"] = number(s.final_value);
+  j["peak"] = number(s.peak);
+  j["peak_time"] = number(s.peak_time);
+  j["overshoot"] = number(s.overshoot);
+  j["rise_time"] = number(s.rise_time);
+  j["settling_time"] = number(s.settling_time);
+  j["settled"] = s.settled;
   return j;
 }
 
@@ -105,6 +130,15 @@ int run_simulate(const std::vector<std::string>& args) {
   TimeResponse<double> y;
   if (!failed) y = time_response(expansion, input, times);
   const bool certified = !failed && expansion.certified && expansion.status == Status::converged;
+  // the step summary (response/step_summary.hpp) of every output, for an input that settles at a
+  // constant, about the exact static value G(0) u_final; not with a pole at s = 0 (no static value)
+  std::optional<ComplexMatrix<double>> g0;
+  const std::optional<double> u_final = final_input(s.input, input);
+  if (!failed && u_final && times.size() >= 3) {
+    bool rigid = false;
+    for (const auto& term : expansion.terms) rigid = rigid || term.pole == complex(0);
+    if (!rigid) g0 = static_gain(expansion);
+  }
   const bool met = certified && (!lp.design || lp.design->specification_met);
   const int p = plant.outputs();
 
@@ -153,6 +187,12 @@ int run_simulate(const std::vector<std::string>& args) {
         oj["values"] = v;
         oj["error_estimate"] = y.error_estimate(i);
         oj["remainder_size"] = y.remainder_size(i);
+        if (g0) {
+          StepSummaryOptions<double> so;
+          so.initial = 0.0;  // from rest: every output is 0 before the input begins
+          oj["step_summary"] =
+              summary_json(step_summary(times, v, (*g0)(i, static_cast<int>(s.input.actuator)).real() * *u_final, so));
+        }
       }
       body["outputs"].push_back(oj);
     }

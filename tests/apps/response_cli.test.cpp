@@ -250,6 +250,26 @@ TEST_CASE("simulate CLI: a torque step at the joint of the designed case-2 loop 
   const double theta0 = outputs.at(0).at("values").at(0).get<double>();
   CHECK(std::abs(theta0) <= outputs.at(0).at("error_estimate").get<double>() * (1 + 1e-12));
   CHECK(std::abs(theta0) <= 1e-4);
+  // the step summary: about the exact static values (G(0) from the expansion, e_0 - sum c / lambda:
+  // the contour's rounding, 1e-9 allowed), its peak the largest sample or beyond it by the
+  // parabola's refinement (at most the step's |y'| dt = 1/kv x 0.05 for the angle)
+  const auto& sa = outputs.at(0).at("step_summary");
+  CHECK(std::abs(sa.at("final_value").get<double>() * (k + kp) - 1) <= 1e-9);
+  CHECK(std::abs(-2 * outputs.at(2).at("step_summary").at("final_value").get<double>() * (k + kp) - 1) <= 1e-9);
+  CHECK(std::abs(outputs.at(3).at("step_summary").at("final_value").get<double>()) <= 1e-9);  // no static root moment
+  CHECK(outputs.at(3).at("step_summary").at("overshoot").is_null());  // the moment returns to 0: no move
+  double largest = 0;
+  for (const auto& v : outputs.at(0).at("values")) largest = std::max(largest, std::abs(v.get<double>()));
+  const double peak = sa.at("peak").get<double>();
+  CHECK(peak >= largest);
+  CHECK(peak <= largest + 0.05 / j.at("design").at("velocity_gain").get<double>());
+  CHECK(sa.at("overshoot").get<double>() >= 0);
+  CHECK(sa.at("rise_time").get<double>() > 0);
+  CHECK(sa.at("settled") == true);
+  CHECK(sa.at("settling_time").get<double>() < 20);
+  WARN("case-2 designed loop, unit torque step at the joint: angle overshoot " << sa.at("overshoot") << ", rise time "
+                                                                              << sa.at("rise_time") << ", settling time "
+                                                                              << sa.at("settling_time") << ", peak " << peak);
 }
 
 TEST_CASE("simulate CLI: the joint angle starts with the slope 1/kv and the two-beam early-time law",
