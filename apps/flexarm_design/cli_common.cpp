@@ -219,8 +219,23 @@ void write_output(const std::string& path, const std::string& text) {
     if (!std::cout) throw std::runtime_error("standard output: write failed");
     return;
   }
-  static std::atomic<unsigned> counter{0};
   const fs::path target(path);
+  std::error_code status_error;
+  const fs::file_status existing = fs::status(target, status_error);  // follows symlinks
+  if (!status_error && fs::exists(existing) && !fs::is_regular_file(existing)) {
+    if (fs::is_directory(existing)) throw std::runtime_error(path + ": is a directory");
+    // a device or a FIFO: write into it (no temporary, no rename, no fsync)
+    const int out = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (out < 0) throw std::runtime_error(system_error(path, "cannot open for writing", errno));
+    if (!write_all(out, text)) {
+      const int err = errno;
+      ::close(out);
+      throw std::runtime_error(system_error(path, "write failed", err));
+    }
+    if (::close(out) != 0) throw std::runtime_error(system_error(path, "write failed", errno));
+    return;
+  }
+  static std::atomic<unsigned> counter{0};
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   const std::string temp =
       (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))

@@ -102,6 +102,8 @@ std::string usage(const std::string& command, const std::string& synopsis, const
 /// Writes `text` to `path`, or to standard output for "-" or "". A file is written atomically:
 /// a temporary file in the same directory, flushed to disk, then renamed over `path`; on any
 /// failure the temporary is removed, `path` is left as it was, and std::runtime_error names it.
+/// A path that exists and is not a regular file (/dev/null, a FIFO, a terminal) is opened and
+/// written in place: renaming over it would replace the device with a regular file.
 void write_output(const std::string& path, const std::string& text);
 
 /// A progress or summary line on standard error ("flexarm_design: <message>") unless --quiet.

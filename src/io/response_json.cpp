@@ -150,7 +150,7 @@ SimulateSpec parse_simulate(const json& j, const std::string& p, const ArmSpec& 
   const int actuator = io.integer_or("actuator", 0, 0, std::numeric_limits<int>::max());
   if (actuator >= plant.inputs())
     fail(io.at("actuator"), "actuator " + std::to_string(actuator) + " does not exist (the spec has " +
-                                std::to_string(plant.inputs()) + ")");
+                                std::to_string(plant.inputs()) + (plant.inputs() == 1 ? " actuator)" : " actuators)"));
   in.actuator = static_cast<std::size_t>(actuator);
   in.amplitude = io.number_or("amplitude", in.amplitude);
   in.slope = io.number_or("slope", in.slope);

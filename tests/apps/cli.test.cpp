@@ -188,7 +188,7 @@ TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no o
       {"response_log_from_zero.json", "/response/frequencies/start: must be positive"},
       {"response_unknown_loop.json", "/response/loop: unknown loop \"closed\" (expected spec or designed)"},
       {"response_zero_points.json", "/response/frequencies/points: must be at least 2"},
-      {"simulate_actuator_out_of_range.json", "/simulate/input/actuator: actuator 1 does not exist (the spec has 1)"},
+      {"simulate_actuator_out_of_range.json", "/simulate/input/actuator: actuator 1 does not exist (the spec has 1 actuator)"},
       {"simulate_designed_without_design.json", "/simulate/loop: \"designed\" needs a design section"},
       {"simulate_missing_horizon.json", "/simulate/horizon: missing field"},
       {"simulate_negative_horizon.json", "/simulate/horizon: must be positive"},

@@ -396,3 +396,82 @@ TEST_CASE("response and simulate CLI: a designed loop that does not meet its spe
   CHECK(k.at("design").at("specification_met") == false);
   CHECK(k.at("outputs").at(0).at("values").size() == 5);
 }
+
+TEST_CASE("simulate CLI: extra outputs leave the spec's outputs unchanged, output feedback included (two motors)",
+          "[apps][cli][simulate]") {
+  require_binary();
+  // two_link_two_motors: the design's 2 x 4 gain matrix has entries that do not fold into a joint
+  // (one motor fed the other joint's angle), kept as output feedback on the spec's four sensors;
+  // the plant with an extra tip sensor must keep that feedback on them (a zero column for the
+  // tip), so the four outputs are the same with and without it. The same closed loop, but its
+  // bordered system has one more measurement point, so the root search and the contours run on a
+  // different (equivalent) matrix: the poles agree to the search's convergence, 1e-10 of the
+  // response's size allowed (measured: identical bits). Dropping the feedback would change the
+  // loop's poles at O(1).
+  const fs::path source = kSource / "examples/specs/two_link_two_motors.json";
+  auto doc = nlohmann::json::parse(slurp(source));
+  doc["simulate"] = {{"input", {{"kind", "smooth_step"}, {"actuator", 1}, {"duration", 2.0}}},
+                     {"horizon", 5.0}, {"points", 6}, {"poles", 30}, {"loop", "designed"}};
+  const fs::path plain = fs::temp_directory_path() / ("flexarm_response_cli_" + std::to_string(::getpid()) + "_a.json");
+  const fs::path extra = fs::temp_directory_path() / ("flexarm_response_cli_" + std::to_string(::getpid()) + "_b.json");
+  std::ofstream(plain) << doc.dump();
+  doc["simulate"]["outputs"] = {{{"type", "deflection"}, {"element", 4}, {"name", "tip"}}};
+  std::ofstream(extra) << doc.dump();
+  const Outcome a = run_cli("simulate -q " + shell_quote(plain.string()));
+  const Outcome b = run_cli("simulate -q " + shell_quote(extra.string()));
+  fs::remove(plain);
+  fs::remove(extra);
+  INFO(a.err << b.err);
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  REQUIRE(ja.at("design").at("K").size() == 2);
+  REQUIRE(ja.at("outputs").size() == 4);
+  REQUIRE(jb.at("outputs").size() == 5);
+  CHECK(jb.at("outputs").at(4).at("name") == "tip");
+  REQUIRE(ja.at("poles").size() == jb.at("poles").size());
+  for (std::size_t r = 0; r < ja.at("poles").size(); ++r) {
+    const complex pa(ja.at("poles").at(r).at(0).get<double>(), ja.at("poles").at(r).at(1).get<double>());
+    const complex pb(jb.at("poles").at(r).at(0).get<double>(), jb.at("poles").at(r).at(1).get<double>());
+    CHECK(std::abs(pa - pb) <= 1e-10 * std::max(1.0, std::abs(pa)));
+  }
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& va = ja.at("outputs").at(i).at("values");
+    const auto& vb = jb.at("outputs").at(i).at("values");
+    double size = 0, difference = 0;
+    for (std::size_t k = 0; k < va.size(); ++k) {
+      size = std::max(size, std::abs(va.at(k).get<double>()));
+      difference = std::max(difference, std::abs(va.at(k).get<double>() - vb.at(k).get<double>()));
+    }
+    CHECK(size > 0);
+    CHECK(difference <= 1e-10 * size);
+  }
+  // the elbow's move reaches the tip: it moves
+  double tip = 0;
+  for (const auto& v : jb.at("outputs").at(4).at("values")) tip = std::max(tip, std::abs(v.get<double>()));
+  CHECK(tip > 0.1);
+}
+
+TEST_CASE("--output to a device or a FIFO writes into it instead of renaming a file over it", "[apps][cli]") {
+  require_binary();
+  // `-o /dev/null` is a common idiom; the atomic temporary-and-rename used for files would
+  // replace the device itself with a regular file (as root). A FIFO in a scratch directory
+  // stands for the device here: a reader (killed after 20 s if nothing opens the FIFO) copies
+  // what the CLI writes, and the FIFO must still be a FIFO afterwards.
+  const fs::path dir = fs::temp_directory_path() / ("flexarm_response_cli_fifo_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "pipe", copy = dir / "copy.json";
+  REQUIRE(std::system(("mkfifo " + shell_quote(fifo.string())).c_str()) == 0);
+  const std::string cmd = "(timeout 20 cat " + shell_quote(fifo.string()) + " > " + shell_quote(copy.string()) + " &) ; " +
+                          shell_quote(kExe) + " analyze -q -n 2 -m 0 " +
+                          shell_quote((kSource / "examples/specs/case2_flexible.json").string()) + " -o " +
+                          shell_quote(fifo.string()) + "; status=$?; sleep 0.5; exit $status";
+  const int rc = std::system(cmd.c_str());
+  CHECK((WIFEXITED(rc) ? WEXITSTATUS(rc) : -1) == 0);
+  CHECK(fs::is_fifo(fs::symlink_status(fifo)));
+  const auto j = nlohmann::json::parse(slurp(copy));
+  CHECK(j.at("command") == "analyze");
+  CHECK(j.at("eigenvalues").size() == 2);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}

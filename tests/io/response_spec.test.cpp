@@ -128,7 +128,7 @@ TEST_CASE("simulate object: each bad field is refused with its JSON pointer", "[
       {[](json& j) { j["simulate"].erase("input"); }, "/simulate/input: missing field"},
       {[](json& j) { j["simulate"]["input"] = {{"amplitude", 1}}; }, "/simulate/input/kind: missing field"},
       {[](json& j) { j["simulate"]["input"] = {{"kind", "sine"}}; }, "/simulate/input/kind: unknown input kind \"sine\""},
-      {[](json& j) { j["simulate"]["input"]["actuator"] = 1; }, "/simulate/input/actuator: actuator 1 does not exist (the spec has 1)"},
+      {[](json& j) { j["simulate"]["input"]["actuator"] = 1; }, "/simulate/input/actuator: actuator 1 does not exist (the spec has 1 actuator)"},
       {[](json& j) { j["simulate"]["input"]["actuator"] = -1; }, "/simulate/input/actuator: must be at least 0"},
       {[](json& j) { j["simulate"]["input"]["slope"] = 1; }, "/simulate/input/slope: unknown field (expected kind, actuator, amplitude)"},
       {[](json& j) { j["simulate"]["input"] = {{"kind", "ramp"}, {"amplitude", 1}}; },
