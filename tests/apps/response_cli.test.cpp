@@ -475,3 +475,32 @@ TEST_CASE("--output to a device or a FIFO writes into it instead of renaming a f
   std::error_code ec;
   fs::remove_all(dir, ec);
 }
+
+TEST_CASE("response CLI: the undamped spec loop: G(0) = 1/k, a frequency on an eigenvalue is reported, not a number",
+          "[apps][cli][response]") {
+  require_binary();
+  // case 2 as written (joint spring k = 1e-6, no gains, no damping): the joint angle's static
+  // compliance is exactly 1/k (the free outer beam carries no moment, the spring takes the
+  // torque), and its first eigenvalue is the nearly rigid rotation at 0.004898975216460417i
+  // (analyze's value), on the imaginary axis: there G is infinite
+  auto doc = nlohmann::json::parse(slurp(kSource / "examples/specs/case2_flexible.json"));
+  doc["response"] = {{"frequencies", {0.0, 0.004898975216460417, 1.0}}};
+  const fs::path spec = fs::temp_directory_path() / ("flexarm_response_cli_" + std::to_string(::getpid()) + "_undamped.json");
+  std::ofstream(spec) << doc.dump();
+  const Outcome r = run_cli("response -q " + shell_quote(spec.string()));
+  fs::remove(spec);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& angle = j.at("responses").at(0);
+  // the banded solve at s = 0 of a chain whose stiffnesses span 1e-6 .. 1 (EI / L = 2): its
+  // rounding is at most the stiffness ratio times eps, 2e6 x 2.2e-16 = 4.4e-10 (measured 2e-16);
+  // 1e-9 allows that
+  CHECK(std::abs(angle.at("exact").at("re").at(0).get<double>() * 1e-6 - 1) <= 1e-9);
+  CHECK(angle.at("exact").at("im").at(0).get<double>() == 0.0);
+  REQUIRE(j.at("singular_frequencies").size() == 1);
+  CHECK(j.at("singular_frequencies").at(0).get<double>() == 0.004898975216460417);
+  CHECK(angle.at("exact").at("re").at(1).is_null());
+  CHECK(angle.at("relative_difference").at(1).is_null());
+  CHECK(angle.at("exact").at("re").at(2).is_number());
+}
