@@ -11,25 +11,47 @@ void bind_modal(py::module_& m) {
   using Model = ModalModel<double>;
   using RealModel = RealModalModel<double>;
 
+  const auto fit_method = [](const std::string& name) {
+    return enum_from_name<FitMethod>(name, {{"svd", FitMethod::svd}, {"residue", FitMethod::residue}}, "fit/method", "fit method");
+  };
   py::class_<FitOptions>(m, "FitOptions", R"doc(
-Sample points of the least-squares fit of B (eq. 9): `points_per_eigenvalue` points on a
-circle of radius ``offset * |lambda|`` around each modelled eigenvalue lambda.
+How B of the modal model is obtained. Method ``"svd"`` (default): the least-squares fit of eq. (9)
+at `points_per_eigenvalue` points on a circle of radius ``offset * |lambda|`` around each
+modelled eigenvalue lambda. Method ``"residue"``: the exact residue of G(s) at each eigenvalue by
+the trapezoid rule on that circle (capped at 0.4 of the distance to the nearest other modelled
+eigenvalue), with `contour_points` points (0: set for double precision), b_j = C_j^+ R_j.
 
 Parameters
 ----------
 points_per_eigenvalue : int
-    Points per eigenvalue (>= 1; default 4).
+    Points per eigenvalue of the SVD fit (>= 1; default 4).
 offset : float
     Radius as a fraction of |lambda|, in (0, 1) (dimensionless; default 1e-3, with which the
     C++ reproduces every iterate of Table 4-2 within 4.2e-4).
+method : str
+    ``"svd"`` or ``"residue"``.
+contour_points : int
+    Points per residue contour: 0 (automatic) or an even number >= 4.
 )doc")
-      .def(py::init([](int points_per_eigenvalue, double offset) { return FitOptions{points_per_eigenvalue, offset}; }),
-           arg("points_per_eigenvalue") = FitOptions{}.points_per_eigenvalue, arg("offset") = FitOptions{}.offset)
+      .def(py::init([fit_method](int points_per_eigenvalue, double offset, const std::string& method, int contour_points) {
+             FitOptions f;
+             f.points_per_eigenvalue = points_per_eigenvalue;
+             f.offset = offset;
+             f.method = fit_method(method);
+             f.contour_points = contour_points;
+             return f;
+           }),
+           arg("points_per_eigenvalue") = FitOptions{}.points_per_eigenvalue, arg("offset") = FitOptions{}.offset,
+           arg("method") = to_string(FitOptions{}.method), arg("contour_points") = FitOptions{}.contour_points)
       .def_readwrite("points_per_eigenvalue", &FitOptions::points_per_eigenvalue, "points per eigenvalue")
       .def_readwrite("offset", &FitOptions::offset, "radius as a fraction of |lambda| (dimensionless)")
+      .def_property(
+          "method", [](const FitOptions& f) { return std::string(to_string(f.method)); },
+          [fit_method](FitOptions& f, const std::string& name) { f.method = fit_method(name); }, "\"svd\" or \"residue\"")
+      .def_readwrite("contour_points", &FitOptions::contour_points, "points per residue contour (0: automatic)")
       .def("__repr__", [](const FitOptions& f) {
-        return "FitOptions(points_per_eigenvalue=" + std::to_string(f.points_per_eigenvalue) +
-               ", offset=" + repr_double(f.offset) + ")";
+        return "FitOptions(points_per_eigenvalue=" + std::to_string(f.points_per_eigenvalue) + ", offset=" + repr_double(f.offset) +
+               ", method=\"" + to_string(f.method) + "\", contour_points=" + std::to_string(f.contour_points) + ")";
       });
 
   py::class_<RealModel>(m, "RealModalModel", R"doc(

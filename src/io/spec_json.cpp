@@ -197,12 +197,16 @@ DesignSpec parse_design(const json& j, const std::string& p) {
   d.max_fit_residual = o.number_or("max_fit_residual", d.max_fit_residual);
   check_positive(d.max_fit_residual, o.at("max_fit_residual"));
   if (const json* f = o.find("fit")) {
-    const Object fo(*f, o.at("fit"), {"points_per_eigenvalue", "offset"});
+    const Object fo(*f, o.at("fit"), {"points_per_eigenvalue", "offset", "method"});
     d.fit.points_per_eigenvalue =
         fo.integer_or("points_per_eigenvalue", d.fit.points_per_eigenvalue, 1, SpecLimits::max_fit_points);
     d.fit.offset = fo.number_or("offset", d.fit.offset);
     check_positive(d.fit.offset, fo.at("offset"));
     FLEXARM_CHECK(d.fit.offset < 1, fo.at("offset"), "must be less than 1 (a fraction of |lambda|)");
+    const std::string fit_method = fo.string_or("method", to_string(d.fit.method));
+    if (fit_method == "residue") d.fit.method = FitMethod::residue;
+    else if (fit_method != "svd")
+      fail(fo.at("method"), "unknown method \"" + printable(fit_method) + "\" (expected svd or residue)");
   }
   return d;
 }
@@ -386,6 +390,7 @@ void write_spec(J& j, const ArmSpec& spec) {
     J fit = J::object();
     fit["points_per_eigenvalue"] = d.fit.points_per_eigenvalue;
     fit["offset"] = d.fit.offset;
+    fit["method"] = to_string(d.fit.method);
     design["fit"] = std::move(fit);
     j["design"] = std::move(design);
   }

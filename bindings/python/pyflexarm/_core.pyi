@@ -439,7 +439,11 @@ def mode_outputs(chain: Chain, lambda_: complex, sensors: Sequence[Sensor]) -> _
 class FitOptions:
     points_per_eigenvalue: int
     offset: float
-    def __init__(self, points_per_eigenvalue: int = 4, offset: float = 0.001) -> None: ...
+    method: str
+    contour_points: int
+    def __init__(
+        self, points_per_eigenvalue: int = 4, offset: float = 0.001, method: str = "svd", contour_points: int = 0
+    ) -> None: ...
 
 class RealModalModel:
     @property

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief The modal state-space model (sec. 3.3): Lambda, C from mode shapes, B fitted by SVD.
+/// \brief The modal state-space model (sec. 3.3): Lambda, C from mode shapes, B fitted by SVD
+/// (eq. 9) or from the exact residues of G(s) (modal/residues.hpp).
 #pragma once
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include "flexarm/chain/characteristic.hpp"
 #include "flexarm/modal/fit_options.hpp"
+#include "flexarm/modal/residues.hpp"
 #include "flexarm/modes/mode_shape.hpp"
 #include "flexarm/plant/plant.hpp"
 #include "flexarm/plant/plant_characteristic.hpp"
@@ -45,10 +48,16 @@ struct ModalModel {
   ComplexMatrix<Scalar> C;                                          ///< p x n, c_ij = w_j(z_i) (eq. 4)
   /// Rigid-body pairs (q, dq/dt) at the head of the states: states 2k, 2k+1 for k < rigid_modes.
   int rigid_modes = 0;
-  /// ||X b - g|| / ||g|| over all actuators: what the n modes cannot explain of the exact G(s)
-  /// at the sample points (the residual modes' contribution).
+  /// Method svd: ||X b - g|| / ||g|| over all actuators, what the n modes cannot explain of the
+  /// exact G(s) at the sample points (the residual modes' contribution). Method residue: the
+  /// largest, over the contours, of what a lone pole at the modelled eigenvalue with the modelled
+  /// readings C cannot explain of the contour's data: the rank misfit |R_j - C_j b_j^T| / |R_j|,
+  /// the quadrature error estimate (full against half rule) and the first Laurent coefficient
+  /// beyond the pole's order (another pole inside the circle, or an eigenvalue off centre), each
+  /// relative to the residue (modal/residues.hpp).
   Scalar fit_residual = 0;
-  std::vector<Complex<Scalar>> sample_points;
+  std::vector<Complex<Scalar>> sample_points;  ///< where the exact G was evaluated
+  int evaluations = 0;                         ///< exact G evaluations made (a turned point or contour counts again)
 
   /// Lambda, with a 1 above the diagonal in each rigid-body pair.
   ComplexMatrix<Scalar> A() const {
@@ -200,15 +209,140 @@ std::vector<Complex<Scalar>> fit_sample_points(const Eigen::Matrix<Complex<Scala
 }
 }  // namespace detail
 
+namespace detail {
+/// B by the least-squares solution of eq. (9) (SVD), G sampled on circles around each
+/// eigenvalue (fit_sample_points); sets B, fit_residual, sample_points, evaluations.
+template <class Scalar>
+void fit_by_svd(const BasicPlant<Scalar>& plant, const BasicFitOptions<Scalar>& fit, Scalar zero_scale, ModalModel<Scalar>& model) {
+  const int n = static_cast<int>(model.eigenvalues.size());
+  const int p = plant.outputs();
+  const int m = plant.inputs();
+  model.sample_points = fit_sample_points(model.eigenvalues, fit, zero_scale);
+  const int r = static_cast<int>(model.sample_points.size());
+  ComplexMatrix<Scalar> x(p * r, n), g(p * r, m);
+  for (int k = 0; k < r; ++k) {
+    Complex<Scalar>& s = model.sample_points[static_cast<std::size_t>(k)];
+    // a sample point on another eigenvalue (a wandering design run can put one there) makes G
+    // infinite: turn it about its eigenvalue until G is finite
+    const Complex<Scalar> centre = model.eigenvalues(k / fit.points_per_eigenvalue);
+    auto gk = try_transfer_function(plant, s);
+    ++model.evaluations;
+    for (int turn = 0; !gk && turn < kMaxFitPointTurns; ++turn) {
+      s = centre + (s - centre) * std::polar(Scalar(1), Scalar(0.3));
+      gk = try_transfer_function(plant, s);
+      ++model.evaluations;
+    }
+    if (!gk) throw pole_error("fit: every turn of the sample point about eigenvalue " + std::to_string(k / fit.points_per_eigenvalue) +
+                              " met an eigenvalue of the chain");
+    g.middleRows(k * p, p) = *gk;
+    x.middleRows(k * p, p) = model.output_resolvent(s);
+  }
+  Eigen::BDCSVD<ComplexMatrix<Scalar>> svd(x, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  model.B = svd.solve(g);
+  model.fit_residual = (x * model.B - g).norm() / g.norm();
+}
+
+/// B from the exact principal parts of G at the modelled eigenvalues (modal/residues.hpp).
+///
+/// A simple eigenvalue lambda_j (or a group J of equal ones): R = c_{-1} = C_J B_J, so
+/// B_J = C_J^+ R, least squares over the sensors (minimum norm for equal columns). The undamped
+/// rigid-body pairs at s = 0 (Jordan blocks, output_resolvent): c_{-2} = C_q B_r and
+/// c_{-1} = C_q B_q + C_r B_r, C_q / C_r the displacement / rate columns and B_q / B_r the rows
+/// of the amplitude / rate states, solved together as
+/// [c_{-1}; c_{-2} / r] = [C_q, C_r; 0, C_q / r] [B_q; B_r] (scaled by the contour radius r, so
+/// that both blocks weigh as their terms do in G on the circle). Sets B, fit_residual (the
+/// largest check of any contour, ModalModel::fit_residual), sample_points and evaluations.
+template <class Scalar>
+void fit_by_residues(const BasicPlant<Scalar>& plant, const BasicFitOptions<Scalar>& fit, Scalar zero_scale, ModalModel<Scalar>& model) {
+  using Matrix = ComplexMatrix<Scalar>;
+  const int n = static_cast<int>(model.eigenvalues.size());
+  const int p = plant.outputs(), m = plant.inputs();
+  const auto geometry = residue_geometry<Scalar>(model.eigenvalues, fit.offset, fit.contour_points, zero_scale, model.rigid_modes > 0);
+  const std::size_t groups = geometry.contours.size();
+  std::vector<ContourLaurent<Scalar>> laurent(groups);
+  for (std::size_t k = 0; k < groups; ++k) {
+    if (geometry.mirror[k] >= 0) continue;
+    laurent[k] = contour_laurent(plant, geometry.contours[k]);
+    model.sample_points.insert(model.sample_points.end(), laurent[k].points.begin(), laurent[k].points.end());
+    model.evaluations += laurent[k].evaluations;
+  }
+  for (std::size_t k = 0; k < groups; ++k)
+    if (geometry.mirror[k] >= 0) laurent[k] = conjugate(laurent[static_cast<std::size_t>(geometry.mirror[k])]);
+
+  model.B = Matrix::Zero(n, m);
+  std::vector<Scalar> misfit(groups), quadrature(groups), beyond(groups), size(groups);
+  Scalar largest = 0;
+  for (std::size_t k = 0; k < groups; ++k) {
+    const auto& contour = geometry.contours[k];
+    const auto& group = geometry.groups[k];
+    const auto& l = laurent[k];
+    const int states = static_cast<int>(group.size());
+    const Scalar r = contour.radius;
+    Matrix x, data, half;
+    if (contour.order == 1) {
+      data = l.laurent[0];
+      half = l.half[0];
+      beyond[k] = l.beyond.norm() / r;
+      x.resize(p, states);
+      for (int i = 0; i < states; ++i) x.col(i) = model.C.col(group[static_cast<std::size_t>(i)]);
+    } else {
+      // the rigid-body pairs: states 2i (amplitude) and 2i + 1 (rate), i < rigid_modes
+      const int q = model.rigid_modes;
+      FLEXARM_CHECK(states == 2 * q, "fit/method", "the residue route needs all " << 2 * q << " roots at s = 0 in the model");
+      data.resize(2 * p, m);
+      data << l.laurent[0], l.laurent[1] / r;
+      half.resize(2 * p, m);
+      half << l.half[0], l.half[1] / r;
+      beyond[k] = l.beyond.norm() / (r * r);
+      x = Matrix::Zero(2 * p, 2 * q);
+      for (int i = 0; i < q; ++i) {
+        x.block(0, i, p, 1) = model.C.col(2 * i);          // c_{-1} <- B_q
+        x.block(0, q + i, p, 1) = model.C.col(2 * i + 1);  // c_{-1} <- B_r
+        x.block(p, q + i, p, 1) = model.C.col(2 * i) / r;  // c_{-2} / r <- B_r
+      }
+    }
+    Eigen::JacobiSVD<Matrix> svd(x, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Matrix b = svd.solve(data);
+    if (contour.order == 1) {
+      for (int i = 0; i < states; ++i) model.B.row(group[static_cast<std::size_t>(i)]) = b.row(i);
+    } else {
+      for (int i = 0; i < model.rigid_modes; ++i) {
+        model.B.row(2 * i) = b.row(i);
+        model.B.row(2 * i + 1) = b.row(model.rigid_modes + i);
+      }
+    }
+    misfit[k] = (data - x * b).norm();
+    quadrature[k] = (half - data).norm();
+    size[k] = data.norm();
+    largest = std::max(largest, size[k]);
+  }
+  // each relative to its contour's own principal part, with a floor for a mode the sensors or
+  // the actuators do not see at all (its residue is rounding, and so is anything relative to it)
+  model.fit_residual = 0;
+  for (std::size_t k = 0; k < groups; ++k) {
+    const Scalar scale = std::max(size[k], ResidueConstants<Scalar>::unseen() * largest);
+    if (scale > Scalar(0)) model.fit_residual = std::max({model.fit_residual, misfit[k] / scale, quadrature[k] / scale, beyond[k] / scale});
+  }
+  // no pole of G at any modelled eigenvalue: nothing is explained
+  if (!(largest > Scalar(0))) model.fit_residual = std::numeric_limits<Scalar>::infinity();
+}
+}  // namespace detail
+
 /// \brief The modal model of the plant for the given exact eigenvalues (sec. 3.3, eqs. 2-9).
 ///
-/// C from the normalised mode shapes at the sensors (eq. 4), B from the least-squares solution
-/// of eq. (9) by SVD, with G(s) computed exactly at sample points around each eigenvalue.
+/// C from the normalised mode shapes at the sensors (eq. 4). B by `fit.method`: svd (default),
+/// the least-squares solution of eq. (9) by SVD with G(s) computed exactly at sample points
+/// around each eigenvalue; residue, the exact residue of G(s) at each eigenvalue by contour
+/// integration (modal/residues.hpp; at the rigid-body pairs at s = 0 the Laurent coefficients
+/// c_{-1} and c_{-2}), b_j^T = C_j^+ R_j.
 /// \param plant the chain with its p sensors and m actuators, and any output feedback closed
 ///   around it (then the model is the closed loop's, from the new inputs v to y)
 /// \param eigenvalues the n modelled eigenvalues (1/time), conjugates included
-/// \param fit where G is sampled (FitOptions)
+/// \param fit the route to B and where G is sampled (FitOptions)
 /// \return Lambda, B (n x m), C (p x n), the fit residual and the sample points used
+/// \throws invalid_argument naming the field for bad options (fit/points_per_eigenvalue,
+///   fit/offset, fit/method, fit/contour_points) or an empty model; pole_error when G is singular
+///   on every turn of a sample point or contour
 /// \code
 /// const auto roots = find_eigenvalues(plant.chain(), {/*count=*/2});
 /// const auto model = build_modal_model(plant, roots.values());
@@ -222,9 +356,11 @@ ModalModel<Scalar> build_modal_model(const BasicPlant<Scalar>& plant,
   FLEXARM_CHECK(plant.inputs() > 0, "actuators", "at least one actuator is needed");
   FLEXARM_CHECK(fit.points_per_eigenvalue >= 1, "fit/points_per_eigenvalue", "must be at least 1");
   FLEXARM_CHECK(fit.offset > Scalar(0) && fit.offset < Scalar(1), "fit/offset", "must lie in (0, 1)");
+  FLEXARM_CHECK(fit.method == FitMethod::svd || fit.method == FitMethod::residue, "fit/method", "must be svd or residue");
+  FLEXARM_CHECK(fit.contour_points == 0 || (fit.contour_points >= 4 && fit.contour_points % 2 == 0), "fit/contour_points",
+                "must be 0 (automatic) or an even number of at least 4");
   const int n = static_cast<int>(eigenvalues.size());
   const int p = plant.outputs();
-  const int m = plant.inputs();
   ModalModel<Scalar> model;
   model.eigenvalues = eigenvalues;
   model.C.resize(p, n);
@@ -234,27 +370,8 @@ ModalModel<Scalar> build_modal_model(const BasicPlant<Scalar>& plant,
   // around s = 0 the circle takes the frequency of the chain's first elastic mode in order of
   // magnitude (mode count 1)
   const Scalar zero_scale = detail::mode_count_frequency(detail::beta_growth(plant.chain()), Scalar(1));
-  model.sample_points = detail::fit_sample_points(eigenvalues, fit, zero_scale);
-  const int r = static_cast<int>(model.sample_points.size());
-  ComplexMatrix<Scalar> x(p * r, n), g(p * r, m);
-  for (int k = 0; k < r; ++k) {
-    Complex<Scalar>& s = model.sample_points[static_cast<std::size_t>(k)];
-    // a sample point on another eigenvalue (a wandering design run can put one there) makes G
-    // infinite: turn it about its eigenvalue until G is finite
-    const Complex<Scalar> centre = eigenvalues(k / fit.points_per_eigenvalue);
-    auto gk = detail::try_transfer_function(plant, s);
-    for (int turn = 0; !gk && turn < detail::kMaxFitPointTurns; ++turn) {
-      s = centre + (s - centre) * std::polar(Scalar(1), Scalar(0.3));
-      gk = detail::try_transfer_function(plant, s);
-    }
-    if (!gk) throw pole_error("fit: every turn of the sample point about eigenvalue " + std::to_string(k / fit.points_per_eigenvalue) +
-                              " met an eigenvalue of the chain");
-    g.middleRows(k * p, p) = *gk;
-    x.middleRows(k * p, p) = model.output_resolvent(s);
-  }
-  Eigen::BDCSVD<ComplexMatrix<Scalar>> svd(x, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  model.B = svd.solve(g);
-  model.fit_residual = (x * model.B - g).norm() / g.norm();
+  if (fit.method == FitMethod::residue) detail::fit_by_residues(plant, fit, zero_scale, model);
+  else detail::fit_by_svd(plant, fit, zero_scale, model);
   return model;
 }
 
