@@ -207,9 +207,7 @@ std::vector<Complex<Scalar>> fit_sample_points(const Eigen::Matrix<Complex<Scala
   }
   return points;
 }
-}  // namespace detail
 
-namespace detail {
 /// B by the least-squares solution of eq. (9) (SVD), G sampled on circles around each
 /// eigenvalue (fit_sample_points); sets B, fit_residual, sample_points, evaluations.
 template <class Scalar>
