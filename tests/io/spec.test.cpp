@@ -254,7 +254,7 @@ TEST_CASE("bad specs are rejected with the JSON pointer of the offending field",
        "/design/observer_targets/0: observer target [0.5,1.0] is in the closed right half plane (observer targets must "
        "have Re s < 0)"},
       {"unknown fit key", [](json& j) { j["design"]["fit"] = {{"points", 3}}; },
-       "/design/fit/points: unknown field (expected points_per_eigenvalue, offset)"},
+       "/design/fit/points: unknown field (expected points_per_eigenvalue, offset, method)"},
       {"position on a joint sensor", [](json& j) { j["sensors"][0]["position"] = 0.0; },
        "/sensors/0/position: unknown field (expected type, element, name)"},
       {"key needing escapes", [](json& j) { j["chain"][0]["a/b~c"] = 1; },
