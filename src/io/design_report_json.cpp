@@ -44,7 +44,7 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   j["targets"] = complex_list(result.targets);
   j["tolerance"] = spec.tolerance;
   j["model_order"] = spec.model_order;
-  j["fit"] = {{"points_per_eigenvalue", spec.fit.points_per_eigenvalue}, {"offset", spec.fit.offset}};
+  j["fit"] = {{"points_per_eigenvalue", spec.fit.points_per_eigenvalue}, {"offset", spec.fit.offset}, {"method", to_string(spec.fit.method)}};
   nlohmann::ordered_json iterations = nlohmann::ordered_json::array();
   for (const auto& it : result.iterations) {
     nlohmann::ordered_json e;
