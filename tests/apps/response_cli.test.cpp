@@ -452,7 +452,7 @@ TEST_CASE("simulate CLI: extra outputs leave the spec's outputs unchanged, outpu
   CHECK(tip > 0.1);
 }
 
-TEST_CASE("--output to a device or a FIFO writes into it instead of renaming a file over it", "[apps][cli]") {
+TEST_CASE("output to a device or a FIFO (-o) writes into it instead of renaming a file over it", "[apps][cli]") {
   require_binary();
   // `-o /dev/null` is a common idiom; the atomic temporary-and-rename used for files would
   // replace the device itself with a regular file (as root). A FIFO in a scratch directory

@@ -213,6 +213,31 @@ FeMatrices<Scalar> assemble_fe(const flexarm::BasicChain<Scalar>& chain, int ele
   return a.finish();
 }
 
+namespace fe_detail {
+
+/// The finite eigenvalues s of A z = s B z by the real QZ algorithm, ordered by |s| and then by
+/// the imaginary part (the order of flexarm::RootSet).
+template <class Scalar>
+std::vector<std::complex<Scalar>> finite_eigenvalues(const Matrix<Scalar>& a, const Matrix<Scalar>& b) {
+  Eigen::GeneralizedEigenSolver<Matrix<Scalar>> solver(a, b, false);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge");
+  std::vector<std::complex<Scalar>> out;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    const std::complex<Scalar> alpha = solver.alphas()(i);
+    const Scalar beta = solver.betas()(i);
+    // infinite eigenvalues (a DOF without inertia) have beta ~ 0: |s| beyond 1e-3 / eps is
+    // taken as infinite (no beam mode of a test model comes near)
+    if (!(std::abs(beta) > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon() * std::abs(alpha))) continue;
+    out.push_back(alpha / beta);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
+    return std::abs(x) != std::abs(y) ? std::abs(x) < std::abs(y) : x.imag() < y.imag();
+  });
+  return out;
+}
+
+}  // namespace fe_detail
+
 /// Eigenvalues s of (s^2 M + s C + K) q = 0, finite ones only, ordered by |s| and then by the
 /// imaginary part (the order of flexarm::RootSet).
 template <class Scalar>
@@ -225,21 +250,7 @@ std::vector<std::complex<Scalar>> fe_eigenvalues(const FeMatrices<Scalar>& fe) {
   a.bottomRightCorner(n, n) = -fe.C;
   b.topLeftCorner(n, n).setIdentity();
   b.bottomRightCorner(n, n) = fe.M;
-  Eigen::GeneralizedEigenSolver<Matrix> solver(a, b, false);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge");
-  std::vector<std::complex<Scalar>> out;
-  for (Eigen::Index i = 0; i < 2 * n; ++i) {
-    const std::complex<Scalar> alpha = solver.alphas()(i);
-    const Scalar beta = solver.betas()(i);
-    // infinite eigenvalues (a DOF without inertia) have beta ~ 0: |s| beyond 1e-3 / eps is
-    // taken as infinite (no beam mode of a test model comes near)
-    if (!(std::abs(beta) > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon() * std::abs(alpha))) continue;
-    out.push_back(alpha / beta);
-  }
-  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
-    return std::abs(x) != std::abs(y) ? std::abs(x) < std::abs(y) : x.imag() < y.imag();
-  });
-  return out;
+  return fe_detail::finite_eigenvalues<Scalar>(a, b);
 }
 
 
@@ -276,19 +287,7 @@ std::vector<std::complex<Scalar>> fe_compensated_eigenvalues(const flexarm::Basi
   a.block(2 * n, 0, q, n) = bc.col(0) * r.transpose();  // x_c' = A x_c + B (r^T q)
   a.block(2 * n, 2 * n, q, q) = ac;
   b.block(n, n, n, n) = fe.M;
-  Eigen::GeneralizedEigenSolver<Matrix> solver(a, b, false);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge");
-  std::vector<std::complex<Scalar>> out;
-  for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    const std::complex<Scalar> alpha = solver.alphas()(i);
-    const Scalar beta = solver.betas()(i);
-    if (!(std::abs(beta) > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon() * std::abs(alpha))) continue;
-    out.push_back(alpha / beta);
-  }
-  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) {
-    return std::abs(x) != std::abs(y) ? std::abs(x) < std::abs(y) : x.imag() < y.imag();
-  });
-  return out;
+  return fe_detail::finite_eigenvalues<Scalar>(a, b);
 }
 
 }  // namespace flexarm_test
