@@ -214,7 +214,24 @@ C : numpy.ndarray
             FLEXARM_CHECK(!at.singular, "s", "is an eigenvalue of the compensator's A: H(s) is infinite there");
             return ComplexMatrix<double>(at.gain);
           },
-          arg("s"), "H(s) = C (sI - A)^-1 B (m x p, complex), the compensator as a transfer function")
+          arg("s"), R"doc(
+H(s) = C (sI - A)^-1 B: the compensator as a transfer function, u = -H(s) y.
+
+Parameters
+----------
+s : complex
+    The Laplace variable (1/time), not an eigenvalue of A.
+
+Returns
+-------
+numpy.ndarray
+    m x p, complex.
+
+Raises
+------
+ValueError
+    If s is an eigenvalue of A (H is infinite there).
+)doc")
       .def("__repr__", [](const Compensator& k) {
         return "Compensator(" + std::to_string(k.states()) + " states, " + std::to_string(k.B.cols()) + " sensors, " +
                std::to_string(k.C.rows()) + " actuators)";
