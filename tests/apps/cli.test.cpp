@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,16 +25,8 @@ const std::string kExe = FLEXARM_DESIGN_EXE;
 const fs::path kSource = FLEXARM_SOURCE_DIR;
 const fs::path kExample = kSource / "examples/specs/book_majette_fig4_1.json";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using flexarm_test::read_text;
+std::string quote(const std::string& s) { return flexarm_test::shell_quote(s); }
 
 /// A scratch directory, removed on destruction.
 struct ScratchDir {
@@ -55,29 +49,10 @@ struct ScratchDir {
   }
 };
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
+using Run = flexarm_test::CliRun;
 
-/// Runs flexarm_design with `args` (already quoted as needed) and an optional stdin file;
-/// stdout and stderr are captured in files outside `dir`.
-Run run(const std::string& args, const std::string& stdin_file = "") {
-  static int counter = 0;
-  const fs::path capture = fs::temp_directory_path() /
-                           ("flexarm_cli_capture_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string out = capture.string() + ".out", err = capture.string() + ".err";
-  std::string cmd = quote(kExe) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-  if (!stdin_file.empty()) cmd += " <" + quote(stdin_file);
-  const int rc = std::system(cmd.c_str());
-  Run r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+/// Runs flexarm_design with `args` (already quoted as needed) and an optional stdin file.
+Run run(const std::string& args, const std::string& stdin_file = "") { return flexarm_test::run_cli(kExe, args, stdin_file); }
 
 /// The suite always builds flexarm_design (tests/CMakeLists.txt passes its path): a missing
 /// binary is a failure of the test, never a silent pass with zero assertions.

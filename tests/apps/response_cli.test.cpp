@@ -23,6 +23,7 @@
 #include "flexarm/io/spec.hpp"
 #include "flexarm/modal/modal_model.hpp"
 #include "flexarm/response/transfer_function.hpp"
+#include "support/cli_runner.hpp"
 
 namespace fs = std::filesystem;
 using flexarm::complex;
@@ -33,38 +34,12 @@ const std::string kExe = FLEXARM_DESIGN_EXE;
 const fs::path kSource = FLEXARM_SOURCE_DIR;
 const fs::path kCase2 = kSource / "examples/specs/case2_response.json";
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+std::string slurp(const fs::path& path) { return flexarm_test::read_text(path); }
+using flexarm_test::shell_quote;
+using Outcome = flexarm_test::CliRun;
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-/// Runs flexarm_design with `args` (already quoted); stdout and stderr captured in files.
-Outcome run_cli(const std::string& args) {
-  static int counter = 0;
-  const fs::path capture =
-      fs::temp_directory_path() / ("flexarm_response_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string out = capture.string() + ".out", err = capture.string() + ".err";
-  const std::string cmd = shell_quote(kExe) + " " + args + " >" + shell_quote(out) + " 2>" + shell_quote(err);
-  const int rc = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+/// Runs flexarm_design with `args` (already quoted).
+Outcome run_cli(const std::string& args) { return flexarm_test::run_cli(kExe, args); }
 
 void require_binary() {
   INFO("FLEXARM_DESIGN_EXE = '" << kExe << "' (empty: the flexarm_design target was not configured)");
