@@ -71,9 +71,9 @@ TEST_CASE("an observer on the joint angle alone places four poles of the paper's
 TEST_CASE("an observer on the tip deflection (non-collocated) meets its specification", "[design][observer]") {
   // The return difference of the open loop, det(I + H(s) G(s)) with H the compensator's gain and
   // G the exact open-loop transfer function (no bordered determinant involved), must vanish at
-  // every placed pole: below 1e-8 of 1 + |H| |G| (the terms that cancel; G and H are accurate
-  // to ~1e-14 there, the poles to the design's 1e-6, which moves the value by ~1e-6 |d/ds|,
-  // small against the terms at these well-separated poles; measured ~1e-9 at most).
+  // every placed pole: below 1e-5 of 1 + |H| |G| (the terms that cancel). G and H are accurate
+  // to ~1e-14 there, but the poles only to the design's tolerance, 1e-6 relative, which leaves
+  // |d| ~ 1e-6 |s| |d'(s)|: up to a few 1e-6 of the terms at these poles.
   const auto spec = shipped("observer_tip_deflection");
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
