@@ -460,6 +460,15 @@ int main(int argc, char** argv) {
     }
   }
 
+  // ---- fewer measurements than modes (issue 12): the shipped observer design on the joint angle
+  // alone (model order 4), every root search on the compensator's bordered determinant
+  try {
+    DesignResult<double> result;
+    time_design("design_observer_joint_angle", "observer_joint_angle.json", result);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexarm_bench: design_observer_joint_angle skipped: %s\n", e.what());
+  }
+
   // ---- pole placement (issue 11): 40 modal states (20 cantilever pairs moved to damping 0.1)
   // with one input (closed form, certified without an eigen-solve) and two (KNV), the paper's
   // 2-state case, and Ackermann's formula on the 40 states; each with the achieved error by an
