@@ -82,7 +82,7 @@ TEST_CASE("the Schur route of the compensated determinant is the dense bordered 
   for (const complex s : {complex(0.3, 0.2), complex(-1, 3), complex(0.1, 30), complex(2, 100)}) {
     INFO("s = " << s);
     const auto schur = detail::closed_loop_determinant(closed, s);
-    const auto dense = detail::bordered_determinant(closed, s);
+    const auto dense = detail::bordered_determinant(closed, s, ComplexMatrix<double>(closed.output_feedback().cast<complex>()));
     const complex ratio = schur.mantissa / dense.mantissa * std::exp(schur.log_scale - dense.log_scale);
     CHECK(std::abs(ratio - 1.0) <= 1e-11);
   }

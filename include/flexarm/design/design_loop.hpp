@@ -101,16 +101,7 @@ GainUpdate<Scalar> model_update(const BasicPlant<Scalar>& current, const std::ve
     // more measurements than states: the least-squares inverse, exact on the model (C^+ C = I)
     gains = placement.K * Eigen::CompleteOrthogonalDecomposition<ComplexMatrix<Scalar>>(model_c).pseudoInverse();
   }
-  Scalar imaginary = 0, size = 0;
-  for (int a = 0; a < gains.rows(); ++a)
-    for (int i = 0; i < gains.cols(); ++i) {
-      imaginary = std::max(imaginary, abs(gains(a, i).imag()));
-      size = std::max(size, abs(gains(a, i)));
-    }
-  out.gains = gains.real();
-  if (imaginary > Scalar(1e-8) * std::max(size, Scalar(1)))
-    out.warnings.push_back("the output gains have an imaginary part of " + std::to_string(static_cast<double>(imaginary)) +
-                           " (dropped)");
+  out.gains = real_gain<Scalar>(gains, "the output gains have", out.warnings);
   out.ok = true;
   return out;
 }
@@ -129,10 +120,6 @@ std::optional<ExactDesign<Scalar>> exact_design(const BasicPlant<Scalar>& plant,
   }
   return out;
 }
-
-}  // namespace detail
-
-namespace detail {
 
 /// The verdict's conclusions in the result (sec. 4.3.3: the closed-loop eigenvalues, as the
 /// verdict classified them), shared by both routes.
@@ -153,9 +140,9 @@ void conclude(const BasicDesignSpec<Scalar>& spec, DesignResult<Scalar>& result)
 }
 
 /// The observer route after iteration 0: the iterations (observer_design.hpp), the compensator
-/// of the best iterate and the verdict over all closed-loop roots.
+/// of the best iterate and the verdict over all closed-loop roots, into `result`.
 template <class Scalar>
-DesignResult<Scalar> finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
+void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
                                             const std::vector<Complex<Scalar>>& all_targets, const RootSearchOptions<Scalar>& search,
                                             const VerdictOptions<Scalar>& judge, RootSet<Scalar> open_roots, DesignResult<Scalar>& result,
                                             const std::function<void(const DesignIteration<Scalar>&)>& on_iteration) {
@@ -174,7 +161,6 @@ DesignResult<Scalar> finish_observer_design(const BasicPlant<Scalar>& plant, con
   }
   std::tie(result.position_gain, result.velocity_gain) = joint_gains(*result.closed_loop_plant, result.joint);
   conclude(spec, result);
-  return result;
 }
 
 }  // namespace detail
@@ -267,7 +253,10 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   std::tie(it0.error, it0.relative_error) = detail::target_error(detail::track(true_roots.roots, all_targets), all_targets);
   result.iterations.push_back(it0);
   if (on_iteration) on_iteration(it0);
-  if (observer) return detail::finish_observer_design(plant, spec, all_targets, search, judge, std::move(true_roots), result, on_iteration);
+  if (observer) {
+    detail::finish_observer_design(plant, spec, all_targets, search, judge, std::move(true_roots), result, on_iteration);
+    return result;
+  }
 
   std::vector<C> dominant = it0.true_poles;
   std::size_t best = 0;  // the iterate with the smallest error
@@ -395,6 +384,5 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   detail::conclude(spec, result);
   return result;
 }
-
 
 }  // namespace flexarm

@@ -168,24 +168,48 @@ std::pair<Scalar, Scalar> joint_gains(const BasicPlant<Scalar>& plant, std::size
 template <class Scalar>
 constexpr Scalar kParticipationTolerance = Scalar(1e-8);
 
+/// Calls f(k, lambda) once for each distinct modelled eigenvalue: the upper member of a pair
+/// stands for its conjugate, the first of repeated ones for its twins.
+template <class Scalar, class F>
+void for_each_distinct_mode(const std::vector<Complex<Scalar>>& modelled, F&& f) {
+  for (std::size_t k = 0; k < modelled.size(); ++k) {
+    const Complex<Scalar> l = modelled[k];
+    if (l.imag() < Scalar(0) || (k > 0 && l == modelled[k - 1])) continue;  // checked with its conjugate or its twin
+    f(k, l);
+  }
+}
+
+/// The rank of a ports x modes readings matrix, singular values above `tolerance`.
+template <class Scalar>
+int readings_rank(const ComplexMatrix<Scalar>& readings, Scalar tolerance) {
+  Eigen::JacobiSVD<ComplexMatrix<Scalar>> svd(readings);
+  int rank = 0;
+  for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > tolerance;
+  return rank;
+}
+
+/// "modelled mode k (s = ...": the start of a refusal naming the mode, with `shapes`
+/// independent motions there.
+template <class Scalar>
+std::string modelled_mode_text(std::size_t k, const Complex<Scalar>& l, int shapes) {
+  using std::abs;
+  std::ostringstream why;
+  why << "modelled mode " << k + 1 << " (s = " << l.real() << (l.imag() < 0 ? " - " : " + ") << abs(l.imag()) << "i";
+  if (l == Complex<Scalar>(0)) why << ", " << (shapes == 1 ? "a rigid-body motion" : "rigid-body motions");
+  return why.str();
+}
+
 /// Before any iteration: every modelled mode must be movable by the actuators (the rank of
 /// their participation, for repeated modes), or no gain can place it; throws naming the mode.
 template <class Scalar>
 void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled) {
-  using std::abs;
-  for (std::size_t k = 0; k < modelled.size(); ++k) {
-    const Complex<Scalar> l = modelled[k];
-    if (l.imag() < Scalar(0) || (k > 0 && l == modelled[k - 1])) continue;  // checked with its conjugate or its twin
-    const auto readings = mode_readings(plant, l);
-    const int shapes = static_cast<int>(readings.participation.cols());
-    Eigen::JacobiSVD<ComplexMatrix<Scalar>> svd(readings.participation);
-    int rank = 0;
-    for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > kParticipationTolerance<Scalar>;
-    if (rank == shapes) continue;
+  for_each_distinct_mode(modelled, [&](std::size_t k, const Complex<Scalar>& l) {
+    const auto participation = mode_readings(plant, l).participation;
+    const int shapes = static_cast<int>(participation.cols());
+    const int rank = readings_rank<Scalar>(participation, kParticipationTolerance<Scalar>);
+    if (rank == shapes) return;
     std::ostringstream why;
-    why << "modelled mode " << k + 1 << " (s = " << l.real() << (l.imag() < 0 ? " - " : " + ") << abs(l.imag()) << "i";
-    if (l == Complex<Scalar>(0)) why << ", " << (shapes == 1 ? "a rigid-body motion" : "rigid-body motions");
-    why << ") cannot be moved by the actuators: ";
+    why << modelled_mode_text(k, l, shapes) << ") cannot be moved by the actuators: ";
     if (shapes > 1) why << (shapes - rank) << " of the " << shapes << " independent motions there are beyond their reach";
     else {
       why << "none does work on it (";
@@ -197,7 +221,7 @@ void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Compl
       why << ")";
     }
     throw invalid_argument("actuators: " + why.str());
-  }
+  });
 }
 
 /// A sensor sees a mode when its relative reading (ModeReadings::observation) exceeds this: the
@@ -210,29 +234,39 @@ constexpr Scalar kObservationTolerance = Scalar(1e-8);
 /// no observer can estimate it; throws naming the mode.
 template <class Scalar>
 void check_observable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled) {
-  using std::abs;
-  for (std::size_t k = 0; k < modelled.size(); ++k) {
-    const Complex<Scalar> l = modelled[k];
-    if (l.imag() < Scalar(0) || (k > 0 && l == modelled[k - 1])) continue;  // checked with its conjugate or its twin
+  for_each_distinct_mode(modelled, [&](std::size_t k, const Complex<Scalar>& l) {
     auto seen = mode_readings(plant, l).observation;
     // a rigid-body motion's position is seen by displacements only: a rate reads 0 there
     if (l == Complex<Scalar>(0))
       for (int i = 0; i < plant.outputs(); ++i)
         if (is_rate_sensor(plant.sensors()[static_cast<std::size_t>(i)].kind)) seen.row(i).setZero();
     const int shapes = static_cast<int>(seen.cols());
-    Eigen::JacobiSVD<ComplexMatrix<Scalar>> svd(seen);
-    int rank = 0;
-    for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > kObservationTolerance<Scalar>;
-    if (rank == shapes) continue;
+    const int rank = readings_rank<Scalar>(seen, kObservationTolerance<Scalar>);
+    if (rank == shapes) return;
     std::ostringstream why;
-    why << "modelled mode " << k + 1 << " (s = " << l.real() << (l.imag() < 0 ? " - " : " + ") << abs(l.imag()) << "i";
-    if (l == Complex<Scalar>(0)) why << ", " << (shapes == 1 ? "a rigid-body motion" : "rigid-body motions");
-    why << ") is not seen by the sensors: ";
+    why << modelled_mode_text(k, l, shapes) << ") is not seen by the sensors: ";
     if (shapes > 1) why << (shapes - rank) << " of the " << shapes << " independent motions there are invisible to them";
     else why << "each reads it at a node of the mode";
     why << "; an observer cannot estimate it";
     throw invalid_argument("sensors: " + why.str());
-  }
+  });
+}
+
+/// The real part of a gain from a placement on real data (real up to rounding); a warning
+/// `subject` + " an imaginary part of ..." when the imaginary part was more than rounding.
+template <class Scalar>
+Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> real_gain(const ComplexMatrix<Scalar>& k, const std::string& subject,
+                                                                  std::vector<std::string>& warnings) {
+  using std::abs;
+  Scalar imaginary = 0, size = 0;
+  for (int i = 0; i < k.rows(); ++i)
+    for (int j = 0; j < k.cols(); ++j) {
+      imaginary = std::max(imaginary, abs(k(i, j).imag()));
+      size = std::max(size, abs(k(i, j)));
+    }
+  if (imaginary > Scalar(1e-8) * std::max(size, Scalar(1)))
+    warnings.push_back(subject + " an imaginary part of " + std::to_string(static_cast<double>(imaginary)) + " (dropped)");
+  return k.real();
 }
 
 /// max over targets of |pole - target| (absolute and relative to |target|).

@@ -64,24 +64,6 @@ struct ObserverUpdate {
   std::vector<std::string> warnings;
 };
 
-/// A real gain from a placement on real data; a warning when its imaginary part was not rounding.
-template <class Scalar>
-Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> real_gain(const ComplexMatrix<Scalar>& k, const char* name,
-                                                                  std::vector<std::string>& warnings) {
-  using std::abs;
-  Scalar imaginary = 0, size = 0;
-  for (int i = 0; i < k.rows(); ++i)
-    for (int j = 0; j < k.cols(); ++j) {
-      imaginary = std::max(imaginary, abs(k(i, j).imag()));
-      size = std::max(size, abs(k(i, j)));
-    }
-  // the placement of real data with a conjugate-closed pole set gives a real gain up to rounding
-  if (imaginary > Scalar(1e-8) * std::max(size, Scalar(1)))
-    warnings.push_back(std::string("the ") + name + " gain has an imaginary part of " + std::to_string(static_cast<double>(imaginary)) +
-                       " (dropped)");
-  return k.real();
-}
-
 /// K_x on (A, B) at `state_poles`, L on the dual (A^T, C^T) at `observer_poles`, and the
 /// compensator (A - B K_x - L C, L, K_x).
 template <class Scalar>
@@ -104,8 +86,8 @@ ObserverUpdate<Scalar> observer_compensator(const RealModalModel<Scalar>& model,
     return out;
   }
   out.condition = std::max(control.condition, estimate.condition);
-  const Real k = real_gain<Scalar>(control.K, "state-feedback", out.warnings);
-  const Real l = real_gain<Scalar>(estimate.K, "observer", out.warnings).transpose();
+  const Real k = real_gain<Scalar>(control.K, "the state-feedback gain has", out.warnings);
+  const Real l = real_gain<Scalar>(estimate.K, "the observer gain has", out.warnings).transpose();
   out.compensator.A = model.A - model.B * k - l * model.C;
   out.compensator.B = l;
   out.compensator.C = k;

@@ -190,29 +190,33 @@ Complex<Scalar> output(const BlockSystem<Scalar>& sys, const BasicSensor<Scalar>
   return coefficient * x(unknown);
 }
 
-/// The feedback around the plant at s as one complex m x p gain, u = -H(s) y: the static gains
-/// that do not fold into a joint plus the compensator's C (sI - A)^{-1} B. Empty when there is
-/// none; `compensator_singular` is set (and the compensator's part left out) where sI - A is
-/// exactly singular.
+/// The feedback around the plant at s (feedback_gain).
 template <class Scalar>
-ComplexMatrix<Scalar> feedback_gain(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, bool* compensator_singular = nullptr,
-                                    Complex<Scalar>* compensator_determinant = nullptr) {
+struct FeedbackAt {
+  /// u = -H(s) y, m x p: the static gains that do not fold into a joint plus the compensator's
+  /// C (sI - A)^{-1} B; empty when the plant has no feedback beyond its joints
+  ComplexMatrix<Scalar> gain;
+  Complex<Scalar> compensator_determinant{1};  ///< det(sI - A) of the compensator (1 without one)
+  /// sI - A is exactly singular: `gain` holds the static gains only
+  bool compensator_singular = false;
+};
+
+/// The feedback around the plant at s as one complex m x p gain H(s), with the compensator's
+/// determinant (FeedbackAt).
+template <class Scalar>
+FeedbackAt<Scalar> feedback_gain(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
   using C = Complex<Scalar>;
-  if (compensator_singular) *compensator_singular = false;
-  if (compensator_determinant) *compensator_determinant = C(1);
-  if (!plant.has_output_feedback()) return {};
-  ComplexMatrix<Scalar> h = ComplexMatrix<Scalar>::Zero(plant.inputs(), plant.outputs());
-  if (plant.output_feedback().size() > 0) h += plant.output_feedback().template cast<C>();
+  FeedbackAt<Scalar> out;
+  if (!plant.has_output_feedback()) return out;
+  out.gain = ComplexMatrix<Scalar>::Zero(plant.inputs(), plant.outputs());
+  if (plant.output_feedback().size() > 0) out.gain += plant.output_feedback().template cast<C>();
   if (const auto& c = plant.compensator()) {
     const auto at = c->evaluate(s);
-    if (compensator_determinant) *compensator_determinant = at.determinant;
-    if (at.singular) {
-      if (compensator_singular) *compensator_singular = true;
-    } else {
-      h += at.gain;
-    }
+    out.compensator_determinant = at.determinant;
+    out.compensator_singular = at.singular;
+    if (!at.singular) out.gain += at.gain;
   }
-  return h;
+  return out;
 }
 
 /// The block system of the plant's chain at s, cut at every measurement point and load. With
@@ -226,7 +230,7 @@ BlockSystem<Scalar> block_system(const BasicPlant<Scalar>& plant, const Complex<
                           with_loads || plant.has_output_feedback() ? plant.load_points() : std::vector<ChainPoint<Scalar>>{});
   if (!plant.has_output_feedback()) return sys;
   using Piece = typename BlockSystem<Scalar>::Piece;
-  const ComplexMatrix<Scalar> k = gain ? *gain : feedback_gain(plant, s);
+  const ComplexMatrix<Scalar> k = gain ? *gain : feedback_gain(plant, s).gain;
   for (int a = 0; a < plant.inputs(); ++a) {
     const auto& act = plant.actuators()[static_cast<std::size_t>(a)];
     const auto [row, b] = sys.input_entry(act.kind == ActuatorKind::joint_torque ? Piece::joint : Piece::load, act.element,

@@ -30,22 +30,22 @@ namespace flexarm {
 namespace detail {
 
 /// det of the dense bordered system [A(s) + B K C(s), B_u C_c; -B_c C(s), sI - A_c] (columns of
-/// A in chain order, as banded()): the compensator's closed loop where sI - A_c is exactly
-/// singular and its H(s) cannot be formed (plant/compensator.hpp). O(size^3): a fallback only.
+/// A in chain order, as banded()), `static_gain` = K: the compensator's closed loop where
+/// sI - A_c is exactly singular and its H(s) cannot be formed (plant/compensator.hpp). Factorised
+/// as a band matrix of full width (the same LU and scaled determinant as the band case):
+/// O(size^3), a fallback only.
 template <class Scalar>
-ScaledComplex<Scalar> bordered_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s) {
+ScaledComplex<Scalar> bordered_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s,
+                                           const ComplexMatrix<Scalar>& static_gain) {
   using C = Complex<Scalar>;
-  using std::abs;
-  using std::log;
   using Piece = typename BlockSystem<Scalar>::Piece;
-  ComplexMatrix<Scalar> k = ComplexMatrix<Scalar>::Zero(plant.inputs(), plant.outputs());
-  if (plant.output_feedback().size() > 0) k = plant.output_feedback().template cast<C>();
-  const auto sys = block_system(plant, s, true, &k);
+  const auto sys = block_system(plant, s, true, &static_gain);
   const auto& comp = *plant.compensator();
   const int n = sys.size(), q = comp.states();
-  ComplexMatrix<Scalar> m = ComplexMatrix<Scalar>::Zero(n + q, n + q);
+  BandMatrix<Scalar> m(n + q, n + q - 1, n + q - 1);
   const ComplexMatrix<Scalar> a = sys.matrix();
-  for (int u = 0; u < n; ++u) m.col(sys.chain_column(u)).head(n) = a.col(u);
+  for (int u = 0; u < n; ++u)
+    for (int r = 0; r < n; ++r) m(r, sys.chain_column(u)) = a(r, u);
   for (int j = 0; j < plant.inputs(); ++j) {
     const auto& act = plant.actuators()[static_cast<std::size_t>(j)];
     const auto [row, b] = sys.input_entry(act.kind == ActuatorKind::joint_torque ? Piece::joint : Piece::load, act.element,
@@ -56,25 +56,10 @@ ScaledComplex<Scalar> bordered_determinant(const BasicPlant<Scalar>& plant, cons
     const auto [column, c] = output_entry(sys, plant.sensors()[static_cast<std::size_t>(i)]);
     for (int x = 0; x < q; ++x) m(n + x, sys.chain_column(column)) -= comp.B(x, i) * c;  // (sI - A_c) x_c - B_c y = 0
   }
-  m.bottomRightCorner(q, q) = -comp.A.template cast<C>();
-  m.bottomRightCorner(q, q).diagonal().array() += s;
-  const Eigen::PartialPivLU<ComplexMatrix<Scalar>> lu(m);
-  ScaledComplex<Scalar> det{C(static_cast<Scalar>(lu.permutationP().determinant())), Scalar(0)};
-  for (int d = 0; d < n + q; ++d) {
-    const C pivot = lu.matrixLU()(d, d);
-    if (pivot == C(0)) return {C(0), Scalar(0)};
-    det.mantissa *= pivot / abs(pivot);
-    det.log_scale += log(abs(pivot));
-  }
-  return det;
+  for (int x = 0; x < q; ++x)
+    for (int y = 0; y < q; ++y) m(n + x, n + y) = (x == y ? s : C(0)) - comp.A(x, y);
+  return BandedLU<Scalar>(std::move(m)).determinant();
 }
-
-/// det(A(s) + B H(s) C(s)) det(sI - A_c) of the plant's bordered block system (columns in chain
-/// order, as banded()), H the feedback gain at s (feedback_gain), and, if `residual` is given,
-/// closed_loop_residual of the same factorisation.
-template <class Scalar>
-ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s,
-                                              Scalar* residual = nullptr);
 
 /// |e| / (max |A_ij| |A^-1 e|), e all ones, from a factorisation `lu` of `sys`: a lower estimate
 /// of sigma_min(A) / |A| from one step of inverse iteration, in [0, ~1], 0 where A is exactly
@@ -90,21 +75,23 @@ Scalar closed_loop_residual(const BlockSystem<Scalar>& sys, const typename Block
   return Scalar(1) / (sys.max_abs_entry() * size);
 }
 
+/// det(A(s) + B H(s) C(s)) det(sI - A_c) of the plant's bordered block system (columns in chain
+/// order, as banded()), H the feedback gain at s (feedback_gain), and, if `residual` is given,
+/// closed_loop_residual of the same factorisation.
 template <class Scalar>
-ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s, Scalar* residual) {
-  bool singular = false;
-  Complex<Scalar> compensator_det(1);
-  const ComplexMatrix<Scalar> gain = feedback_gain(plant, s, &singular, &compensator_det);
-  if (singular) {
+ScaledComplex<Scalar> closed_loop_determinant(const BasicPlant<Scalar>& plant, const Complex<Scalar>& s,
+                                              Scalar* residual = nullptr) {
+  const auto feedback = feedback_gain(plant, s);
+  if (feedback.compensator_singular) {
     // at an eigenvalue of A_c exactly: the dense bordered system (its residual: not estimated,
     // reported as 1, the worst; a point of measure zero that a search does not converge to)
     if (residual) *residual = Scalar(1);
-    return bordered_determinant(plant, s);
+    return bordered_determinant(plant, s, feedback.gain);
   }
-  const auto sys = block_system(plant, s, true, &gain);
+  const auto sys = block_system(plant, s, true, &feedback.gain);
   const auto lu = sys.factorize();  // one factorisation for the value and the residual
   ScaledComplex<Scalar> det = lu.determinant();
-  det.mantissa *= compensator_det;
+  det.mantissa *= feedback.compensator_determinant;
   if (residual) *residual = closed_loop_residual(sys, lu);
   return det;
 }
