@@ -229,6 +229,9 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_property_readonly(
           "observer_targets", [](const Result& r) { return to_array(r.observer_targets); },
           "observer designs: the observer targets with conjugates (1/time)")
+      .def_property_readonly(
+          "unplaced_targets", [](const Result& r) { return to_array(r.unplaced_targets); },
+          "static feedback from fewer sensors than model states: the targets (with conjugates) its gains could not place")
       .def_readonly("closed_loop_plant", &Result::closed_loop_plant, "the Plant with the final gains closed around it")
       .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
       .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")

@@ -42,6 +42,8 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   j["message"] = result.message;
   j["joint"] = result.joint;
   j["targets"] = complex_list(result.targets);
+  // static output feedback with fewer sensors than model states: what the gains could not place
+  if (!result.unplaced_targets.empty()) j["unplaced_targets"] = complex_list(result.unplaced_targets);
   j["tolerance"] = spec.tolerance;
   j["model_order"] = spec.model_order;
   j["fit"] = {{"points_per_eigenvalue", spec.fit.points_per_eigenvalue}, {"offset", spec.fit.offset}, {"method", to_string(spec.fit.method)}};

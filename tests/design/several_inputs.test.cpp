@@ -69,15 +69,6 @@ TEST_CASE("two motors, two angles and two rates: the loop places four poles of t
   CHECK(result.closed_loop_plant->has_output_feedback());
 }
 
-TEST_CASE("fewer measurements than model states is refused, naming the field", "[design][several_inputs]") {
-  const Plant full = two_link_arm();
-  const Plant plant(full.chain(), {full.sensors()[0], full.sensors()[1]}, full.actuators());
-  DesignSpec spec;
-  spec.model_order = 4;
-  spec.targets = {{-0.2, 0.0}, {-0.25, 0.0}, {-0.3, 0.0}, {-0.35, 0.0}};
-  CHECK_THROWS_WITH(design(plant, spec), Catch::Contains("design/model_order") && Catch::Contains("observer"));
-}
-
 TEST_CASE("tip-deflection feedback: the targets are met, the spillover instability is reported, not hidden",
           "[design][several_inputs]") {
   // A motor at the base of one link, its tip deflection and tip rate measured (non-collocated):

@@ -133,8 +133,11 @@ def test_design_input_errors_name_the_field() -> None:
     bad = fa.DesignSpec(targets=[0.35 + 0.35j])
     with pytest.raises(ValueError, match=r"^design/targets: every target must lie in the open left half plane$"):
         fa.design(spec.chain, spec.sensors, spec.actuators, bad)
-    with pytest.raises(ValueError, match=r"^design/model_order: "):
+    with pytest.raises(ValueError, match=r"^design/targets: with conjugates the targets number 2, the model order is 3$"):
         fa.design(spec.chain, spec.sensors, spec.actuators, fa.DesignSpec(targets=[-1 + 1j], model_order=3))
+    # one sensor, a pair: static output feedback has one gain for two conditions
+    with pytest.raises(ValueError, match=r"^design/model_order: static output feedback .* places no target"):
+        fa.design(spec.chain, spec.sensors[:1], spec.actuators, fa.DesignSpec(targets=[-1 + 1j]))
     with pytest.raises(ValueError, match=r"^actuators: "):
         fa.design(spec.chain, spec.sensors, [], spec.design)
     with pytest.raises(ValueError, match=r"^fit/offset: must lie in \(0, 1\)$"):

@@ -21,6 +21,7 @@
 #include "flexarm/design/design_steps.hpp"
 #include "flexarm/design/exact_joint_gains.hpp"
 #include "flexarm/design/observer_design.hpp"
+#include "flexarm/design/static_output_design.hpp"
 #include "flexarm/design/verdict.hpp"
 #include "flexarm/modal/modal_model.hpp"
 #include "flexarm/plant/plant.hpp"
@@ -187,21 +188,24 @@ void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSp
 /// If the loop did not converge, the gains of its best iterate are kept. Then the closed loop
 /// with those gains is judged (design/verdict.hpp): `specification_met` only when the targets
 /// are met by certified roots, every root is stable and no other root dominates the targets.
-/// With fewer measurements than model states (or whenever DesignSpec::feedback is observer) the
-/// feedback is an observer-based compensator instead (design/observer_design.hpp): its states
-/// join the closed loop, whose poles, plant and compensator together, are found, certified and
-/// judged against the targets and the observer targets.
+/// With fewer measurements than model states, static feedback solves the exact pole conditions
+/// det(I + K G(target)) = 0 for as many targets as its m p gains can place (all when m p >= n
+/// allows, else the dominant ones within m + p - 1 conditions; design/static_output_design.hpp),
+/// and the verdict judges the closed loop against every target. With DesignSpec::feedback
+/// observer the feedback is an observer-based compensator instead (design/observer_design.hpp):
+/// its states join the closed loop, whose poles, plant and compensator together, are found,
+/// certified and judged against the targets and the observer targets.
 /// For one joint fed back its own angle and rate with two target poles the exact gains
 /// (design/exact_joint_gains.hpp) are computed too and judged the same way; DesignSpec::method
 /// chooses which gives the result.
-/// \param plant the arm with its initial gains, p sensors (at least model_order for static
-///   feedback, at least one for an observer) and m actuators
+/// \param plant the arm with its initial gains, p sensors (at least one) and m actuators
 /// \param spec targets (1/time) and options
 /// \param on_iteration called with each iteration as it completes (progress output), if given
 /// \return the iterations, the final gains K (m x p), the verdict; non-convergence is a status,
 ///   not an error
-/// \throws invalid_argument for a plant or spec the loop cannot take (fewer sensors than model
-///   states, targets in the right half plane, a modelled mode no actuator moves), naming the field
+/// \throws invalid_argument for a plant or spec the loop cannot take (static feedback that can
+///   place no target, targets in the right half plane, a modelled mode no actuator moves), naming
+///   the field
 /// \code
 /// DesignSpec spec;
 /// spec.targets = {{-1.36, 1.36}};
@@ -237,6 +241,10 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
     result.observer_targets = complete_conjugates(spec.observer_targets);
     all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
   }
+  // static feedback from fewer sensors than model states: the exact pole conditions
+  // (design/static_output_design.hpp), checked before any root is sought
+  const bool partial_static = !observer && plant.outputs() < spec.model_order;
+  if (partial_static) detail::check_static_output(plant, spec, result.targets);
   RootSearchOptions<Scalar> search;
   search.count = std::max(static_cast<int>(all_targets.size()) + 2, spec.check_modes);
 
@@ -255,6 +263,11 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   if (on_iteration) on_iteration(it0);
   if (observer) {
     detail::finish_observer_design(plant, spec, all_targets, search, judge, std::move(true_roots), result, on_iteration);
+    return result;
+  }
+  if (partial_static) {
+    detail::finish_static_output_design(plant, spec, search, judge, result, on_iteration);
+    detail::conclude(spec, result);
     return result;
   }
 

@@ -77,6 +77,10 @@ struct DesignResult {
   /// conjugates. `gains` is then zero: the compensator is the whole feedback.
   std::optional<BasicCompensator<Scalar>> compensator;
   std::vector<Complex<Scalar>> observer_targets;
+  /// Static output feedback with fewer sensors than model states (design/static_output_design.hpp):
+  /// the targets, with conjugates, that the gains could not place (beyond m p or m + p - 1
+  /// conditions); empty otherwise. The verdict still judges the closed loop against them.
+  std::vector<Complex<Scalar>> unplaced_targets;
   /// The plant with the final gains closed around it (BasicPlant::with_output_feedback).
   std::optional<BasicPlant<Scalar>> closed_loop_plant;
   /// The closed loop with the final gains against the targets (design/verdict.hpp).

@@ -118,18 +118,21 @@ bool is_joint_feedback(const BasicPlant<Scalar>& plant) {
   return true;
 }
 
-/// Validation phase: the plant and the spec fit the loop (at least one actuator, at least as many
-/// measurements as model states for static feedback, observer targets for an observer, targets in the open left half plane, no more targets than
-/// states). Returns the targets with their conjugates.
+/// Validation phase: the plant and the spec fit the loop (at least one actuator, observer targets
+/// for an observer, targets in the open left half plane, as many as the model's states). Returns
+/// the targets with their conjugates.
 template <class Scalar>
 std::vector<Complex<Scalar>> check_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec) {
   FLEXARM_CHECK(plant.inputs() >= 1, "actuators", "the design needs at least one actuator");
   FLEXARM_CHECK(spec.model_order >= 1, "design/model_order", "must be at least 1");
-  FLEXARM_CHECK(spec.feedback == FeedbackStructure::observer || plant.outputs() >= spec.model_order, "design/model_order",
-                "static output feedback u = -K_x C^+ y places the model's poles only with at least as many measurements as "
-                "model states ("
-                    << plant.outputs() << " sensors, model order " << spec.model_order
-                    << "); with fewer, set \"feedback\": \"observer\" and give design/observer_targets");
+  // fewer sensors than model states with static feedback: the exact pole conditions place what
+  // m p gains can (design/static_output_design.hpp); the closed-form one-joint gains need both
+  // the joint's angle and rate
+  FLEXARM_CHECK(spec.feedback == FeedbackStructure::observer || plant.outputs() >= spec.model_order ||
+                    spec.method == DesignMethod::loop,
+                "design/method",
+                "the exact one-joint gains need as many sensors as model states (" << plant.outputs() << " sensors, model order "
+                                                                                  << spec.model_order << ")");
   if (spec.feedback == FeedbackStructure::observer) {
     FLEXARM_CHECK(plant.outputs() >= 1, "sensors", "an observer needs at least one sensor");
     const auto observer = complete_conjugates(spec.observer_targets);
