@@ -469,6 +469,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "flexarm_bench: design_observer_joint_angle skipped: %s\n", e.what());
   }
 
+  // ---- static output feedback from fewer sensors than states (issue 12, item 3b): the shipped
+  // two-link design with three sensors for four states, the exact pole conditions solved by Newton
+  try {
+    DesignResult<double> result;
+    time_design("design_static_three_sensors", "two_link_three_sensors.json", result);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexarm_bench: design_static_three_sensors skipped: %s\n", e.what());
+  }
+
   // ---- pole placement (issue 11): 40 modal states (20 cantilever pairs moved to damping 0.1)
   // with one input (closed form, certified without an eigen-solve) and two (KNV), the paper's
   // 2-state case, and Ackermann's formula on the 40 states; each with the achieved error by an

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "flexarm/flexarm.hpp"
+#include "flexarm/io/spec.hpp"
 #include "support/fe_model.hpp"
 #include "support/paper_example.hpp"
 
@@ -36,6 +37,39 @@ Chain two_links() {
 
 std::vector<Actuator> two_motors() {
   return {{ActuatorKind::joint_torque, 0, 0.0, "shoulder"}, {ActuatorKind::joint_torque, 2, 0.0, "elbow"}};
+}
+
+// Eigenvalues of the Hermite FE model (tests/support/fe_model.hpp) with u = -K y closed around
+// it, for joint-angle and joint-rate sensors and joint torques (the ports of these tests).
+std::vector<complex> fe_static_feedback_roots(const Plant& plant, const Eigen::MatrixXd& k, int epb) {
+  using Matrix = Eigen::MatrixXd;
+  const auto fe = flexarm_test::assemble_fe(plant.chain(), epb);
+  // fe_joint_vector fixes r only up to sign; cross-coupled gains see the relative sign of two
+  // joints, so all are oriented alike: the outboard side's rotation (the larger coordinate
+  // index) counts positive, as a joint angle (outboard minus inboard rotation) does
+  const auto oriented = [&](std::size_t joint) {
+    Eigen::VectorXd r = flexarm_test::fe_joint_vector(plant.chain(), joint, epb);
+    Eigen::Index last = r.size() - 1;
+    while (last > 0 && std::abs(r(last)) < 1e-12) --last;
+    return r(last) < 0 ? Eigen::VectorXd(-r) : r;
+  };
+  const auto n = fe.M.rows();
+  Matrix a = Matrix::Zero(2 * n, 2 * n), b = Matrix::Identity(2 * n, 2 * n);
+  a.block(0, n, n, n).setIdentity();
+  a.block(n, 0, n, n) = -fe.K;
+  a.block(n, n, n, n) = -fe.C;
+  // M q'' + C q' + K q = sum_a r_a u_a, u_a = -sum_i K(a, i) y_i, y_i = r_i^T q or r_i^T q'
+  for (int act = 0; act < plant.inputs(); ++act) {
+    const Eigen::VectorXd ra = oriented(plant.actuators()[static_cast<std::size_t>(act)].element);
+    for (int i = 0; i < plant.outputs(); ++i) {
+      const auto& sensor = plant.sensors()[static_cast<std::size_t>(i)];
+      REQUIRE((sensor.kind == SensorKind::joint_angle || sensor.kind == SensorKind::joint_rate));
+      const Eigen::VectorXd ri = oriented(sensor.element);
+      a.block(n, sensor.kind == SensorKind::joint_angle ? 0 : n, n, n) -= k(act, i) * ra * ri.transpose();
+    }
+  }
+  b.block(n, n, n, n) = fe.M;
+  return flexarm_test::fe_detail::finite_eigenvalues<double>(a, b);
 }
 
 }  // namespace
@@ -121,28 +155,7 @@ TEST_CASE("two motors, a shoulder angle and an elbow rate: m p = n, all four pol
   CHECK_FALSE(result.verdict.stable);
   CHECK(nearest_distance(closed_loop_roots(result), 0.0) <= 1e-12);
 
-  using Matrix = Eigen::MatrixXd;
-  const int epb = 12;
-  const auto fe = flexarm_test::assemble_fe(plant.chain(), epb);
-  // fe_joint_vector fixes r only up to sign; cross-coupled gains see the relative sign of two
-  // joints, so both are oriented alike: the outboard side's rotation (the larger coordinate
-  // index) counts positive, as a joint angle (outboard minus inboard rotation) does
-  const auto oriented = [&](std::size_t joint) {
-    Eigen::VectorXd r = flexarm_test::fe_joint_vector(plant.chain(), joint, epb);
-    Eigen::Index last = r.size() - 1;
-    while (last > 0 && std::abs(r(last)) < 1e-12) --last;
-    return r(last) < 0 ? Eigen::VectorXd(-r) : r;
-  };
-  const Eigen::VectorXd r0 = oriented(0), r2 = oriented(2);
-  const auto n = fe.M.rows();
-  const Matrix& k = result.gains;  // rows shoulder, elbow; columns shoulder angle, elbow rate
-  Matrix a = Matrix::Zero(2 * n, 2 * n), b = Matrix::Identity(2 * n, 2 * n);
-  a.block(0, n, n, n).setIdentity();
-  // M q'' + C q' + K q = r0 u0 + r2 u2, u = -K_g [r0^T q, r2^T q']
-  a.block(n, 0, n, n) = -fe.K - (r0 * k(0, 0) + r2 * k(1, 0)) * r0.transpose();
-  a.block(n, n, n, n) = -fe.C - (r0 * k(0, 1) + r2 * k(1, 1)) * r2.transpose();
-  b.block(n, n, n, n) = fe.M;
-  const auto fe_roots = flexarm_test::fe_detail::finite_eigenvalues<double>(a, b);
+  const auto fe_roots = fe_static_feedback_roots(plant, result.gains, 12);
   for (const auto& t : result.targets) {
     INFO("target " << t);
     CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
@@ -226,4 +239,29 @@ TEST_CASE("static feedback that can place no target is refused, naming the field
   // the exact closed-form gains need the angle and the rate
   spec.method = DesignMethod::exact;
   CHECK_THROWS_WITH(design(plant, spec), Catch::Contains("design/method"));
+}
+
+TEST_CASE("the shipped two_link_three_sensors spec: two angles and one rate for four states meet the specification",
+          "[design][static_output]") {
+  // examples/specs/two_link_three_sensors.json: free joints with light dampers, both angles and
+  // the shoulder rate. m p = 6 > n = 4 conditions: the minimum-norm solution of the pole
+  // conditions leaves the other roots stable here, and the verdict (certified) says the design
+  // meets its targets; the FE closed loop (12 elements per link) confirms the four placed poles
+  // (bound 1e-5 relative, as above) and that nothing below 10 rad/s is unstable.
+  const ArmSpec spec = load_spec(std::string(FLEXARM_SOURCE_DIR) + "/examples/specs/two_link_three_sensors.json");
+  REQUIRE(spec.design.has_value());
+  const auto result = design(spec.plant, *spec.design);
+  INFO(result.message);
+  REQUIRE(result.status == Status::converged);
+  CHECK(result.specification_met);
+  CHECK(result.unplaced_targets.empty());
+  REQUIRE(result.gains.rows() == 2);
+  REQUIRE(result.gains.cols() == 3);
+  const auto fe_roots = fe_static_feedback_roots(spec.plant, result.gains, 12);
+  for (const auto& t : result.targets) {
+    INFO("target " << t);
+    CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
+  }
+  for (const auto& z : fe_roots)
+    if (std::abs(z) < 10.0) CHECK(z.real() < 0.0);
 }
