@@ -3,6 +3,8 @@ and the two-motor design's gain matrix, checked against det(I + K G) of the open
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 from conftest import spec_path
@@ -55,3 +57,22 @@ def test_a_gain_matrix_of_the_wrong_shape_is_refused() -> None:
     spec = fa.load_spec(spec_path("case2_flexible"))
     with pytest.raises(ValueError, match="gains"):
         spec.plant.with_output_feedback(np.zeros((2, 2)))
+
+
+def test_fewer_sensors_than_states_places_what_the_gains_can_and_reports_the_rest() -> None:
+    # the paper's arm, one motor, its angle and rate, four model states: m + p - 1 = 2 conditions
+    # place the dominant pair (docs/static_output_feedback.md); the independent check is the
+    # closed-form one-joint solution for that pair (agreement 1e-10 relative: both solve the same
+    # exact conditions, to ~1e-13)
+    spec = fa.load_spec(spec_path("case2_flexible"))
+    ask = fa.DesignSpec(targets=[-1.36 + 1.36j, -2.0 + 10.0j], model_order=4)
+    result = fa.design(spec.plant, ask)
+    assert result.status == fa.Status.converged
+    assert not result.specification_met
+    np.testing.assert_array_equal(result.unplaced_targets, [-2.0 + 10.0j, -2.0 - 10.0j])
+    exact = fa.exact_joint_gains(spec.chain, 1, [-1.36 + 1.36j, -1.36 - 1.36j])
+    np.testing.assert_allclose([result.position_gain, result.velocity_gain],
+                               [exact.position_gain, exact.velocity_gain], rtol=1e-10)
+    report = json.loads(fa.design_report_json(result, spec.name, ask))
+    assert [complex(*p) for p in report["unplaced_targets"]] == list(result.unplaced_targets)
+    assert "not placed" in report["verdict"]["failures"][0]
