@@ -37,9 +37,10 @@ int run_design(const std::vector<std::string>& args) {
                        "(Lambda, C from mode shapes, B by SVD fit to the exact G(s)), pole placement, output\n"
                        "gains u = -K y (folded into a joint where they feed it its own angle or rate), true\n"
                        "poles of the exact closed loop recomputed, repeated until the true dominant poles\n"
-                       "meet the targets. Writes a JSON report (the gain matrix under output_feedback); one progress\n"
-                       "line per iteration on stderr. Exit status 0 when the specification is met, 1 when\n"
-                       "it is not (the report is still written), 2 for bad input.",
+                       "meet the targets. Writes a JSON report (the gain matrix under output_feedback, the\n"
+                       "closed loop's mode shapes under mode_shapes, a reference step's summary under\n"
+                       "step_response); one progress line per iteration on stderr. Exit status 0 when the\n"
+                       "specification is met, 1 when it is not (the report is still written), 2 for bad input.",
                        options);
     return exit_success;
   }
@@ -65,6 +66,8 @@ int run_design(const std::vector<std::string>& args) {
   });
 
   const DesignResult<double>& result = run.result;
+  // the closed loop's mode shapes and step summary: for the report only (design() does not pay it)
+  run.summary = summarize_design(result);
   write_output(a.output(), to_text(envelope("design", run)));
   note(a, spec.name + ": " + to_string(result.status) + ": " + result.message);
   for (const auto& w : result.warnings) note(a, spec.name + ": warning: " + w);

@@ -3,6 +3,9 @@
 /// \brief JSON report of a design run.
 #include "flexarm/io/design_report.hpp"
 
+#include <cmath>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "flexarm/io/report.hpp"
@@ -27,6 +30,83 @@ nlohmann::ordered_json verdict_json(const DesignVerdict<double>& v) {
   j["stable"] = v.stable;
   j["targets_dominant"] = v.targets_dominant;
   j["failures"] = v.failures;
+  return j;
+}
+// --- the closed loop's mode shapes and step summary (design/design_summary.hpp) ----------------
+nlohmann::ordered_json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }
+std::string port_label(const std::string& name, const char* kind, std::size_t element) {
+  return name.empty() ? std::string(kind) + " at element " + std::to_string(element) : name;
+}
+/// final value, peak and its time, the error estimate; with `full` also overshoot, rise and settling
+nlohmann::ordered_json output_summary_json(const OutputSummary<double>& o, bool full) {
+  const StepSummary<double>& s = o.summary;
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["final_value"] = finite_or_null(s.final_value);
+  j["peak"] = finite_or_null(s.peak);
+  j["peak_time"] = finite_or_null(s.peak_time);
+  if (full) {
+    j["overshoot"] = finite_or_null(s.overshoot);
+    j["rise_time"] = finite_or_null(s.rise_time);
+    j["settling_time"] = finite_or_null(s.settling_time);
+    j["settled"] = s.settled;
+  }
+  j["error_estimate"] = finite_or_null(o.error_estimate);
+  return j;
+}
+nlohmann::ordered_json mode_shapes_json(const DesignResult<double>& result, const DesignSummary<double>& summary) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& shape : summary.mode_shapes) {
+    nlohmann::ordered_json e = nlohmann::ordered_json::object();
+    std::size_t index = 0;  // of the shape's eigenvalue in higher_modes
+    while (index + 1 < result.higher_modes.size() && result.higher_modes[index].eigenvalue != shape.eigenvalue) ++index;
+    e["mode_index"] = index;
+    nlohmann::ordered_json m;
+    to_json(m, shape);
+    for (auto it = m.begin(); it != m.end(); ++it) e[it.key()] = it.value();
+    a.push_back(e);
+  }
+  return a;
+}
+nlohmann::ordered_json step_response_json(const DesignResult<double>& result, const StepResponseSummary<double>& s) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["available"] = s.available;
+  if (!s.available) {
+    j["reason"] = s.reason;
+    return j;
+  }
+  const Plant& plant = *result.closed_loop_plant;
+  const auto& chain = plant.chain();
+  j["reference"] = "unit step of one displacement sensor's reference r in u = -K (y - r), rate references 0";
+  j["decay_rate"] = s.decay_rate;
+  j["horizon"] = s.horizon;
+  j["points"] = s.points;
+  j["poles_used"] = s.poles_used;
+  j["certified"] = s.certified;
+  j["message"] = s.message;
+  j["tip"] = {{"element", s.tip_element}, {"position", element_length(chain.element(s.tip_element))}};
+  j["root"] = {{"element", s.root_element}, {"position", 0.0}};
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  for (const auto& step : s.steps) {
+    const Sensor& sensor = plant.sensors()[step.sensor];
+    nlohmann::ordered_json e = nlohmann::ordered_json::object();
+    e["sensor"] = port_label(sensor.name, to_string(sensor.kind), sensor.element);
+    e["sensor_index"] = step.sensor;
+    e["inputs"] = step.inputs;
+    e["commanded"] = output_summary_json(step.commanded, true);
+    e["tip_deflection"] = output_summary_json(step.tip_deflection, false);
+    e["root_moment"] = output_summary_json(step.root_moment, false);
+    nlohmann::ordered_json actuators = nlohmann::ordered_json::array();
+    for (std::size_t a = 0; a < step.actuators.size(); ++a) {
+      const Actuator& act = plant.actuators()[a];
+      nlohmann::ordered_json u = output_summary_json(step.actuators[a], false);
+      nlohmann::ordered_json named = {{"actuator", port_label(act.name, to_string(act.kind), act.element)}};
+      for (auto it = u.begin(); it != u.end(); ++it) named[it.key()] = it.value();
+      actuators.push_back(named);
+    }
+    e["actuators"] = actuators;
+    steps.push_back(e);
+  }
+  j["steps"] = steps;
   return j;
 }
 }  // namespace
@@ -124,6 +204,11 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
     j["exact"] = x;
   }
   j["warnings"] = result.warnings;
+  // the closed loop's mode shapes and step summary, when computed (after every other key)
+  if (run.summary) {
+    j["mode_shapes"] = mode_shapes_json(result, *run.summary);
+    j["step_response"] = step_response_json(result, run.summary->step);
+  }
 }
 
 void mode_check_to_json(nlohmann::ordered_json& j, const ModeCheck<double>& mode) {

@@ -4,11 +4,13 @@
 /// docs/spec_schema.md. Includes nlohmann/json_fwd.hpp only.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "flexarm/design/design_loop.hpp"
+#include "flexarm/design/design_summary.hpp"
 
 namespace flexarm {
 
@@ -18,6 +20,9 @@ struct DesignRun {
   std::string name;
   DesignSpec spec;
   DesignResult<double> result;
+  /// The closed loop's mode shapes and step summary (summarize_design), written under
+  /// `mode_shapes` and `step_response` when present; computed for the report only, not by design().
+  std::optional<DesignSummary<double>> summary = std::nullopt;
 };
 
 /// The report's body (docs/spec_schema.md), as `flexarm_design design` writes it inside its
