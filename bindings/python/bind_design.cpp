@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Bindings of design/design_spec.hpp and design/design_loop.hpp: the model-update loop.
+/// \brief Bindings of design/design_spec.hpp and design/design_loop.hpp: the model-update loop;
+/// design/design_summary.hpp: the closed loop's mode shapes and step summary.
 #include <functional>
 #include <optional>
 
 #include "bindings.hpp"
 #include "flexarm/design/design_loop.hpp"
 #include "flexarm/design/design_spec.hpp"
+#include "flexarm/design/design_summary.hpp"
 
 namespace flexarm::python {
 namespace {
@@ -14,6 +16,103 @@ namespace {
 FeedbackStructure feedback_structure(const std::string& name) {
   return enum_from_name<FeedbackStructure>(
       name, {{"static", FeedbackStructure::static_output}, {"observer", FeedbackStructure::observer}}, "feedback", "feedback");
+}
+
+/// design/design_summary.hpp: summarize_design and its result types.
+void bind_design_summary(py::module_& m) {
+  using py::arg;
+  using Output = OutputSummary<double>;
+  using Step = ReferenceStep<double>;
+  using StepSummaryResult = StepResponseSummary<double>;
+  py::class_<Output>(m, "OutputSummary", R"doc(
+One output's step summary (response/step_summary.hpp) with the response's own error estimate.
+
+Fields that the response does not define (overshoot and rise time of an output that returns to
+where it started, a settling time not reached on the grid) are NaN.
+)doc")
+      .def_readonly("name", &Output::name, "\"commanded\", \"tip_deflection\", \"root_moment\" or \"actuator <k>\"")
+      .def_property_readonly("final_value", [](const Output& o) { return o.summary.final_value; }, "exact static value")
+      .def_property_readonly("peak", [](const Output& o) { return o.summary.peak; }, "largest |y|, with its sign")
+      .def_property_readonly("peak_time", [](const Output& o) { return o.summary.peak_time; }, "time of the peak")
+      .def_property_readonly("overshoot", [](const Output& o) { return o.summary.overshoot; }, "fraction of the move")
+      .def_property_readonly("rise_time", [](const Output& o) { return o.summary.rise_time; }, "10 % to 90 % of the move")
+      .def_property_readonly("settling_time", [](const Output& o) { return o.summary.settling_time; }, "into the 2 % band")
+      .def_property_readonly("settled", [](const Output& o) { return o.summary.settled; }, "within the band at the horizon")
+      .def_readonly("error_estimate", &Output::error_estimate, "estimated largest error of the output over the grid")
+      .def("__repr__", [](const Output& o) {
+        return "OutputSummary(" + o.name + ", final_value=" + repr_double(o.summary.final_value) +
+               ", peak=" + repr_double(o.summary.peak) + ")";
+      });
+  py::class_<Step>(m, "ReferenceStep", "The closed loop's response to a unit step of one sensor's reference.")
+      .def_readonly("sensor", &Step::sensor, "index of the stepped reference's sensor in the plant")
+      .def_readonly("inputs", &Step::inputs, "K(:, sensor): the step of each actuator")
+      .def_readonly("commanded", &Step::commanded, "OutputSummary of the commanded sensor")
+      .def_readonly("tip_deflection", &Step::tip_deflection, "OutputSummary of w at the last beam's right end")
+      .def_readonly("root_moment", &Step::root_moment, "OutputSummary of M at the first beam's left end")
+      .def_readonly("actuators", &Step::actuators, "list of OutputSummary: each actuator's whole torque or force");
+  py::class_<StepSummaryResult>(m, "StepResponseSummary", R"doc(
+The step summary of a design's closed loop (design/design_summary.hpp), or the reason there is
+none (``available`` False: the design failed, the loop is not certified stable, or the feedback
+is a dynamic compensator).
+)doc")
+      .def_readonly("available", &StepSummaryResult::available)
+      .def_readonly("reason", &StepSummaryResult::reason, "why not, when not available")
+      .def_readonly("decay_rate", &StepSummaryResult::decay_rate, "sigma of the horizon's rule (1/time)")
+      .def_readonly("horizon", &StepSummaryResult::horizon, "T = decays / sigma (time)")
+      .def_readonly("points", &StepSummaryResult::points, "times in [0, T]")
+      .def_readonly("tip_element", &StepSummaryResult::tip_element)
+      .def_readonly("root_element", &StepSummaryResult::root_element)
+      .def_readonly("poles_used", &StepSummaryResult::poles_used)
+      .def_readonly("certified", &StepSummaryResult::certified)
+      .def_readonly("status", &StepSummaryResult::status)
+      .def_readonly("message", &StepSummaryResult::message)
+      .def_readonly("steps", &StepSummaryResult::steps, "list of ReferenceStep, one per displacement sensor fed back");
+  py::class_<DesignSummary<double>>(m, "DesignSummary", "The closed loop's mode shapes and step summary of a design.")
+      .def_readonly("mode_shapes", &DesignSummary<double>::mode_shapes,
+                    "list of ModeShape: one per checked mode (higher_modes) with Im >= 0")
+      .def_readonly("step", &DesignSummary<double>::step, "StepResponseSummary");
+  m.def(
+      "summarize_design",
+      [](const DesignResult<double>& result, int points_per_beam, int poles, int remainder_order, double decays,
+         int points_per_period, int max_points) {
+        DesignSummaryOptions<double> o;
+        o.points_per_beam = points_per_beam;
+        o.poles = poles;
+        o.remainder_order = remainder_order;
+        o.decays = decays;
+        o.points_per_period = points_per_period;
+        o.max_points = max_points;
+        py::gil_scoped_release release;
+        return summarize_design(result, o);
+      },
+      arg("result"), arg("points_per_beam") = 21, arg("poles") = 20, arg("remainder_order") = 2, arg("decays") = 10.0,
+      arg("points_per_period") = 8, arg("max_points") = 20001, R"doc(
+The closed-loop mode shapes of a design's checked modes and the summary of a unit step of each
+fed-back displacement sensor's reference in u = -K (y - r) (rate references 0): the commanded
+output's rise time, overshoot and settling time, the peak tip deflection, root moment and
+actuator torque, from the exact time response (design/design_summary.hpp). What
+``flexarm_design design`` writes under ``mode_shapes`` and ``step_response``.
+
+Parameters
+----------
+result : DesignResult
+points_per_beam : int, optional
+    Mode shape samples along each beam, ends included.
+poles : int, optional
+    Poles of the expansion.
+remainder_order : int, optional
+    Quasi-static remainder terms.
+decays : float, optional
+    Horizon T = decays / sigma, sigma the slowest decay of the roots that can dominate.
+points_per_period : int, optional
+    Grid points per period of the outermost pole used.
+max_points : int, optional
+    Cap on the grid.
+
+Returns
+-------
+DesignSummary
+)doc");
 }
 
 }  // namespace
@@ -310,6 +409,8 @@ ValueError
         return run(Plant(chain, sensors, actuators), spec, on_iteration);
       },
       arg("chain"), arg("sensors"), arg("actuators"), arg("spec"), arg("on_iteration") = py::none(), design_doc);
+
+  bind_design_summary(m);
 }
 
 }  // namespace flexarm::python

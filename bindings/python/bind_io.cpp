@@ -185,12 +185,15 @@ str
   m.def(
       "design_report_json",
       [](const DesignResult<double>& result, const std::string& name, const DesignSpec& spec, int indent) {
-        const nlohmann::ordered_json j = DesignRun{name, spec, result};
+        DesignRun run{name, spec, result};
+        run.summary = summarize_design(result);  // mode_shapes and step_response, as the CLI writes them
+        const nlohmann::ordered_json j = run;
         return j.dump(indent) + "\n";
       },
       arg("result"), arg("name"), arg("spec"), arg("indent") = 2, R"doc(
 The report of a design run as JSON text: the body that ``flexarm_design design`` writes (it
-adds "flexarm_version" and "command").
+adds "flexarm_version" and "command"), with the closed loop's ``mode_shapes`` and
+``step_response`` (summarize_design).
 
 Parameters
 ----------

@@ -114,6 +114,42 @@ def test_design_agrees_with_cli(cli: Path, path: Path) -> None:
     assert [complex(m["re"], m["im"]) for m in report["higher_modes"]] == [m.eigenvalue for m in result.higher_modes]
     assert report["warnings"] == result.warnings
 
+    # the closed loop's mode shapes and step summary, as summarize_design gives them to a Python user
+    summary = fa.summarize_design(result)
+    assert len(report["mode_shapes"]) == len(summary.mode_shapes)
+    for cli_mode, shape in zip(report["mode_shapes"], summary.mode_shapes):
+        assert complex_of(cli_mode["eigenvalue"]) == shape.eigenvalue
+        assert result.higher_modes[cli_mode["mode_index"]].eigenvalue == shape.eigenvalue
+        assert cli_mode["residual"] == shape.residual
+        np.testing.assert_array_equal(shape.z, cli_mode["samples"]["z"])
+        np.testing.assert_array_equal(shape.w, [complex_of(w) for w in cli_mode["samples"]["w"]])
+        np.testing.assert_array_equal(shape.M, [complex_of(m) for m in cli_mode["samples"]["M"]])
+    step = summary.step
+    cli_step = report["step_response"]
+    assert cli_step["available"] == step.available
+    if not step.available:
+        assert cli_step["reason"] == step.reason
+        return
+    for key in ("decay_rate", "horizon", "points", "poles_used", "certified", "message"):
+        assert cli_step[key] == getattr(step, key), key
+
+    def number(x: float) -> float | None:  # the CLI writes NaN (undefined) as null
+        return None if np.isnan(x) else x
+
+    assert len(cli_step["steps"]) == len(step.steps)
+    for cli_ref, ref in zip(cli_step["steps"], step.steps):
+        assert cli_ref["sensor_index"] == ref.sensor
+        assert cli_ref["inputs"] == list(ref.inputs)
+        outputs = [("commanded", ref.commanded), ("tip_deflection", ref.tip_deflection), ("root_moment", ref.root_moment)]
+        outputs += list(zip([""] * len(ref.actuators), ref.actuators))
+        cli_outputs = [cli_ref["commanded"], cli_ref["tip_deflection"], cli_ref["root_moment"], *cli_ref["actuators"]]
+        for cli_out, (_, out) in zip(cli_outputs, outputs):
+            for key in ("final_value", "peak", "peak_time", "error_estimate"):
+                assert cli_out[key] == number(getattr(out, key)), key
+        for key in ("overshoot", "rise_time", "settling_time"):
+            assert cli_ref["commanded"][key] == number(getattr(ref.commanded, key)), key
+        assert cli_ref["commanded"]["settled"] == ref.commanded.settled
+
 
 BAD = sorted((ROOT / "tests" / "data" / "bad").glob("*"))
 
