@@ -24,6 +24,7 @@
 #include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_spec.hpp"
 #include "flexarm/design/design_loop.hpp"
+#include "flexarm/design/design_summary.hpp"
 #include "flexarm/design/robustness.hpp"
 #include "flexarm/analysis/analysis.hpp"
 
