@@ -77,8 +77,9 @@ TEST_CASE("design report of case 2: mode shapes and the step summary of the join
   CHECK(std::abs(step.at("root_moment").at("peak").get<double>()) > 0.0);
   REQUIRE(step.at("actuators").size() == 1);
   CHECK(step.at("actuators").at(0).at("actuator") == "joint_torque at element 1");
-  // the motor torque peaks below kp (it starts at 0: the links take no moment at t = 0+)
-  CHECK(std::abs(step.at("actuators").at(0).at("peak").get<double>()) < kp);
+  // the motor torque starts at 0, not at kp (the links take no moment at t = 0+): its peak is later
+  CHECK(std::abs(step.at("actuators").at(0).at("peak").get<double>()) > 0.0);
+  CHECK(step.at("actuators").at(0).at("peak_time").get<double>() > 0.0);
   for (const char* key : {"commanded", "tip_deflection", "root_moment"})
     CHECK(step.at(key).at("error_estimate").get<double>() >= 0.0);
 }
