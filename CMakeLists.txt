@@ -29,6 +29,35 @@ include(FlexarmLibrary)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 
+# FLEXARM_PREBUILT_DIR: a build tree of this same source (its flexarmConfig.cmake, see export()
+# below) whose libflexarm and flexarm::io the Python extension links instead of compiling them
+# again. scripts/test.sh passes its release tree to pip's build of the extension (the library is
+# one long translation unit: ~180 s of CPU saved). Used for the configure that passes it and not
+# kept in the cache, so that a later plain `pip install .` in the same build tree compiles its own.
+set(FLEXARM_PREBUILT_DIR "" CACHE PATH "A flexarm build tree whose libflexarm and flexarm::io the Python extension links (only FLEXARM_BUILD_PYTHON)")
+set(flexarm_prebuilt "${FLEXARM_PREBUILT_DIR}")
+unset(FLEXARM_PREBUILT_DIR CACHE)
+if(flexarm_prebuilt)
+  if(FLEXARM_BUILD_TESTS OR FLEXARM_BUILD_APPS OR FLEXARM_BUILD_FUZZERS OR NOT FLEXARM_BUILD_PYTHON OR NOT FLEXARM_BUILD_LIBRARY)
+    message(FATAL_ERROR "FLEXARM_PREBUILT_DIR is for the Python extension alone (FLEXARM_BUILD_PYTHON=ON, "
+      "FLEXARM_BUILD_LIBRARY=ON, no tests, apps or fuzzers)")
+  endif()
+  find_package(flexarm ${PROJECT_VERSION} EXACT CONFIG REQUIRED PATHS "${flexarm_prebuilt}" NO_DEFAULT_PATH)
+  # the library was compiled from these headers, not from another checkout's
+  get_target_property(flexarm_prebuilt_include flexarm::headers INTERFACE_INCLUDE_DIRECTORIES)
+  get_filename_component(flexarm_own_include "${PROJECT_SOURCE_DIR}/include" REALPATH)
+  get_filename_component(flexarm_prebuilt_include "${flexarm_prebuilt_include}" REALPATH)
+  if(NOT flexarm_prebuilt_include STREQUAL flexarm_own_include)
+    message(FATAL_ERROR "FLEXARM_PREBUILT_DIR=${flexarm_prebuilt} was built from ${flexarm_prebuilt_include}, not from ${flexarm_own_include}")
+  endif()
+  if(NOT TARGET flexarm::io OR NOT TARGET flexarm::flexarm)
+    message(FATAL_ERROR "FLEXARM_PREBUILT_DIR=${flexarm_prebuilt}: no compiled flexarm::flexarm and flexarm::io there")
+  endif()
+  message(STATUS "flexarm: the extension links libflexarm and flexarm::io of ${flexarm_prebuilt}")
+  add_subdirectory(bindings/python)
+  return()
+endif()
+
 # The numerical core.
 # - flexarm::headers: header-only, every template instantiated where it is used (any scalar).
 # - flexarm::flexarm (static, position-independent) and flexarm::shared (libflexarm.so): the same
@@ -117,6 +146,8 @@ install(TARGETS flexarm_headers ${flexarm_libraries} flexarm_io EXPORT flexarmTa
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT flexarmTargets NAMESPACE flexarm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexarm)
+# the build tree is a package too (FLEXARM_PREBUILT_DIR above: the Python stage of scripts/test.sh)
+export(EXPORT flexarmTargets NAMESPACE flexarm:: FILE ${PROJECT_BINARY_DIR}/flexarmTargets.cmake)
 configure_package_config_file(cmake/flexarmConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flexarmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexarm)

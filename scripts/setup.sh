@@ -3,7 +3,8 @@
 #   scripts/setup.sh        the C++ side and the Python side
 #   scripts/setup.sh cpp    the C++ side only (what scripts/run_example.sh needs: no Python at all)
 #   Debian: a C++17 compiler, CMake, Eigen 3.4, nlohmann-json, Catch2 2.13, clang + its runtime
-#           (libFuzzer and the sanitizers); for the Python side also python3-venv and python3-dev
+#           (libFuzzer and the sanitizers); for the Python side (the test command) also Ninja,
+#           python3-venv and python3-dev
 #   PyPI:   numpy, scipy, pytest, pybind11, scikit-build-core (the bindings and their tests),
 #           matplotlib and python-control (test dependencies: the plot and export tests), mypy
 #           (stubtest), dask + distributed (the sweep tests on a LocalCluster), tqdm and pyarrow (the
@@ -21,7 +22,8 @@ case "$what" in
 esac
 
 debs=(g++ cmake make libeigen3-dev nlohmann-json3-dev catch2 clang libclang-rt-14-dev)
-[ "$what" = all ] && debs+=(python3-venv python3-dev)
+# ninja-build: the test command's generator (scripts/test.sh: it keeps both cores busy)
+[ "$what" = all ] && debs+=(ninja-build python3-venv python3-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -59,8 +59,21 @@ if command -v ccache >/dev/null && [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]; th
   export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(pwd)}
 fi
 
+# Ninja when installed (setup.sh installs it): it compiles a target's files while the libraries
+# that target links are still being built, so libflexarm's one long translation unit does not
+# leave the other core idle (Makefiles start on a target only once everything it links is built).
+# A build tree that exists keeps the generator it was made with (CMake refuses to switch).
+generator() {
+  if [ -f "$1/CMakeCache.txt" ]; then sed -n 's/^CMAKE_GENERATOR:INTERNAL=//p' "$1/CMakeCache.txt"
+  elif command -v ninja >/dev/null; then echo Ninja
+  else echo "Unix Makefiles"; fi
+}
+# pip's build of the extension (scikit-build-core: Ninja when installed, else Makefiles, which
+# it would run one file at a time) and the consumer test's build
+export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$jobs}
+
 stage "C++: build (Release, -Werror)"
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXARM_WERROR=ON >/dev/null
+cmake -G "$(generator build/release)" -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXARM_WERROR=ON >/dev/null
 cmake --build build/release -j "$jobs"
 
 stage "C++: tests"
@@ -74,8 +87,11 @@ fi
 if wants python; then
   stage "Python: pip install . (venv $venv) and pytest (with stubtest)"
   # no build isolation: setup.sh installed scikit-build-core and pybind11, nothing is fetched here;
-  # -Werror as in the C++ release build
-  pyopts=(--no-build-isolation --config-settings=cmake.define.FLEXARM_WERROR=ON)
+  # -Werror as in the C++ release build. The extension links the release build's libflexarm and
+  # flexarm::io (FLEXARM_PREBUILT_DIR, see CMakeLists.txt) instead of compiling them again; a
+  # plain `pip install .` compiles its own.
+  pyopts=(--no-build-isolation --config-settings=cmake.define.FLEXARM_WERROR=ON
+          "--config-settings=cmake.define.FLEXARM_PREBUILT_DIR=$(pwd)/build/release")
   "$PY" -m pip install -q "${pyopts[@]}" .
   FLEXARM_NO_SKIPS=1 FLEXARM_DESIGN="$(pwd)/build/release/apps/flexarm_design" \
     "$PY" -m pytest tests/python -q -rs -p no:cacheprovider
@@ -86,7 +102,7 @@ if wants sanitize; then
   # -O1 -g1: ASan's usual level (every access still checked; line tables for the reports) at a
   # third of the compile time of -O2 -g. Only what ctest runs: the tests and the CLI they call.
   # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
-  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined >/dev/null
   cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -95,7 +111,7 @@ fi
 
 if wants fuzz; then
   stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s)"
-  CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  CXX=clang++ cmake -G "$(generator build/fuzz)" -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF -DFLEXARM_BUILD_LIBRARY=OFF \
     -DFLEXARM_SANITIZE=address,undefined,fuzzer-no-link >/dev/null

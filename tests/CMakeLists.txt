@@ -34,6 +34,12 @@ foreach(file IN LISTS FLEXARM_TEST_SOURCES)
   endif()
 endforeach()
 set_source_files_properties(${flexarm_alone} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
+# main.cpp is Catch2's implementation (the session, the reporters, the command line), no numerics:
+# at -O0 it compiles in a third to a half of the time (22 s of CPU at -O3, 49 s at -O1 under the
+# sanitizers), and its speed does not matter. Still instrumented by ASan/UBSan in the sanitizer
+# build (at -O0 every access is checked, none is optimised away). A source's options come last on
+# the command line, so this -O0 wins over the build type's level.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 if(FLEXARM_TEST_UNITY)
   set(flexarm_design_group)
   foreach(file design/design_loop control/pole_placement modal/modal_model)
