@@ -14,8 +14,11 @@ flexarm_project_warnings(flexarm_tests)
 # Compile time. Nearly all of it is the same Eigen/flexarm templates (the SVD, the eigen-solvers,
 # the modal fit, the placement and the design loop for complex matrices) instantiated again in
 # each test file that reaches them.
-# - FLEXARM_TEST_UNITY: the files that reach the design loop's templates are compiled as one
-#   translation unit, so each of those templates is instantiated once (the group below). All
+# - FLEXARM_TEST_UNITY: the files that reach the design loop's templates, and those that solve
+#   the finite-element reference model (tests/support/fe_model.hpp: Eigen's generalized
+#   eigen-solver and RealQZ; design/observer and chain/fe_comparison were the two heaviest files
+#   after the group), are compiled as one translation unit, so each of those templates is
+#   instantiated once (the group below). All
 #   test files in one unit would be cheaper still, but they share helper names in their anonymous
 #   namespaces (kPi, error_of, to_ld, ...): a unity build of them is ambiguous at best and a silent
 #   change of overload at worst. A file in the group must not declare a name that another file of
@@ -42,7 +45,7 @@ set_source_files_properties(${flexarm_alone} PROPERTIES SKIP_UNITY_BUILD_INCLUSI
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 if(FLEXARM_TEST_UNITY)
   set(flexarm_design_group)
-  foreach(file design/design_loop control/pole_placement modal/modal_model)
+  foreach(file design/design_loop control/pole_placement modal/modal_model design/observer chain/fe_comparison)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
       list(APPEND flexarm_design_group ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
     endif()
