@@ -61,7 +61,9 @@ int run_design(const std::vector<std::string>& args) {
     else line << ", |K| " << it.gains.norm();
     line << ", error " << it.error;
     if (it.step < 1) line << ", step " << it.step;
-    if (it.index > 0) line << ", fit residual " << it.fit_residual;
+    // static feedback from fewer sensors than states fits no model (the exact pole conditions)
+    const bool fitted = d.feedback == FeedbackStructure::observer || spec.plant.outputs() >= d.model_order;
+    if (it.index > 0 && fitted) line << ", fit residual " << it.fit_residual;
     note(a, line.str());
   });
 
