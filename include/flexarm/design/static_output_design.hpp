@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -298,6 +299,7 @@ inline std::string static_output_structure(int m, int p, int n) {
 template <class Scalar>
 void check_static_output(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec, const std::vector<Complex<Scalar>>& targets) {
   const int m = plant.inputs(), p = plant.outputs();
+  FLEXARM_CHECK(p > 0, "sensors", "at least one sensor is needed");
   const auto units = target_units(targets);
   const bool all = m * p >= spec.model_order;
   FLEXARM_CHECK(all || !units_within(units, m + p - 1).empty(), "design/model_order",
@@ -324,18 +326,22 @@ void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDes
   const auto dominant = units_within(units, m + p - 1);
   if (candidates.empty() || dominant.size() < all.size()) candidates.push_back(dominant);
   const std::string structure = static_output_structure(m, p, n);
+  // G at each target once (the candidate sets share them); none where a target is an
+  // eigenvalue of the open loop
+  std::vector<std::optional<ComplexMatrix<Scalar>>> g_at;
+  for (const auto& unit : units) g_at.push_back(try_transfer_function(plant, unit.representative));
   PoleConditionSolution<Scalar> solution;
   std::vector<std::size_t> placed;
   std::vector<std::string> tried;
   for (const auto& set : candidates) {
     std::vector<ComplexMatrix<Scalar>> g;
     std::vector<bool> real;
-    try {
-      for (std::size_t u : set) {
-        g.push_back(transfer_function(plant, units[u].representative));
+    for (std::size_t u : set)
+      if (g_at[u]) {
+        g.push_back(*g_at[u]);
         real.push_back(units[u].real);
       }
-    } catch (const pole_error&) {
+    if (g.size() < set.size()) {
       tried.push_back("a target is an eigenvalue of the open loop (G has a pole there)");
       continue;
     }
@@ -367,15 +373,13 @@ void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDes
   std::tie(it.position_gain, it.velocity_gain) = joint_gains(closed, result.joint);
   it.true_poles = track(roots.roots, result.targets);
   std::tie(it.error, it.relative_error) = target_error(it.true_poles, result.targets);
-  for (std::size_t u : placed) {
-    it.placed_poles.push_back(units[u].representative);
-    if (!units[u].real) it.placed_poles.push_back(std::conj(units[u].representative));
-  }
-  for (std::size_t u = 0; u < units.size(); ++u) {
-    if (std::find(placed.begin(), placed.end(), u) != placed.end()) continue;
-    result.unplaced_targets.push_back(units[u].representative);
-    if (!units[u].real) result.unplaced_targets.push_back(std::conj(units[u].representative));
-  }
+  // each unit's poles: the target, and its conjugate for a pair
+  const auto append_poles = [&units](std::size_t u, std::vector<Complex<Scalar>>& list) {
+    list.push_back(units[u].representative);
+    if (!units[u].real) list.push_back(std::conj(units[u].representative));
+  };
+  for (std::size_t u = 0; u < units.size(); ++u)
+    append_poles(u, std::find(placed.begin(), placed.end(), u) != placed.end() ? it.placed_poles : result.unplaced_targets);
   result.iterations.push_back(it);
   if (on_iteration) on_iteration(it);
 
@@ -401,7 +405,8 @@ void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDes
     why << ") are beyond " << structure << ": they were not placed; add sensors, or set \"feedback\": \"observer\"";
     result.verdict.failures.insert(result.verdict.failures.begin(), why.str());
   }
-  std::tie(result.position_gain, result.velocity_gain) = joint_gains(closed, result.joint);
+  result.position_gain = it.position_gain;
+  result.velocity_gain = it.velocity_gain;
 }
 
 }  // namespace detail
