@@ -9,7 +9,8 @@
 /// the request, relative, by an eigen-solve here); and of the exact time responses (issue 14):
 /// a 10 000-point step response of the case-2 design from 50 poles and the remainder (the pole
 /// expansion and the evaluation timed separately), and the exact G(j omega) of a three-joint arm
-/// at 10 000 frequencies, as evaluations per second on one core.
+/// at 10 000 frequencies, as evaluations per second on one core; and the same searches of the
+/// two conservative chains by the Wittrick-Williams count (issue 13, item 1: ww_*).
 ///
 /// Prints one figure per line, `name: value unit`, each the median over repeated samples (the
 /// repeat count is chosen so that a figure takes about 0.3 s; --quick: about 0.03 s, for CI
@@ -33,6 +34,7 @@
 #include "flexarm/response/time_response.hpp"
 #include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/search.hpp"
+#include "flexarm/roots/wittrick_williams.hpp"
 
 namespace {
 
@@ -240,6 +242,19 @@ int main(int argc, char** argv) {
   add("plain_determinant_fig41", plain_ns, "ns");
   add("plain_determinant_fig41_per_element", plain_ns / elements, "ns/element");
   add("characteristic_to_plain_ratio", stable_ns / plain_ns, "x");
+  // one Wittrick-Williams sweep (the count of find_natural_frequencies, without the one-off
+  // kinematic analysis of count_natural_frequencies_below) at the same frequencies
+  const double sweep_ns = 1e9 * median_seconds(settings, [&] {
+    double omega = points[next].imag();
+    next = (next + 1) % points.size();
+    launder(omega);
+    int members = 0, negatives = 0;
+    const bool ok = detail::wittrick_williams_count(fig41, omega, members, negatives);
+    do_not_optimize(ok);
+    do_not_optimize(negatives);
+  });
+  add("ww_count_fig41", sweep_ns, "ns");
+  add("ww_count_to_characteristic_ratio", sweep_ns / stable_ns, "x");
 
   // ---- eigenvalue searches, stable and plain
   // "N eigenvalues" are N modes, i.e. 2N roots counted with their conjugates (the convention of
@@ -249,8 +264,10 @@ int main(int argc, char** argv) {
     std::string name;
     const Chain* chain;
     int modes;
+    std::string counted_name;  ///< the same modes by the Wittrick-Williams count (both chains are conservative)
   };
-  const Search searches[] = {{"search_fig41_10", &fig41, 10}, {"search_beam_100", &cantilever, 100}};
+  const Search searches[] = {{"search_fig41_10", &fig41, 10, "ww_fig41_10_modes"},
+                             {"search_beam_100", &cantilever, 100, "ww_cantilever_100_modes"}};
   for (const auto& search : searches) {
     RootSearchOptions<double> options;
     options.count = 2 * search.modes;
@@ -304,6 +321,28 @@ int main(int argc, char** argv) {
     add(search.name + "_series_branch_evaluations", series, "evaluations");
     add(search.name + "_characteristic_time", evaluating_us, "us");
     add(search.name + "_characteristic_share", 100.0 * evaluating_us / stable_us, "%");
+    // the same modes without a contour (roots/wittrick_williams.hpp): bracketed by the count,
+    // solved on the axis; evaluations = count sweeps + characteristic evaluations
+    NaturalFrequencySet<double> counted;
+    const double counted_us = 1e6 * median_seconds(search_settings, [&] {
+      counted = find_natural_frequencies(chain, search.modes);
+      do_not_optimize(counted);
+    });
+    double largest_difference = 0;  // against the contour-certified roots, relative
+    for (std::size_t k = 0; k < std::min(counted.roots.roots.size(), stable_roots.roots.size()); ++k) {
+      const complex a = counted.roots.roots[k].value, b = stable_roots.roots[k].value;
+      if (b != complex(0)) largest_difference = std::max(largest_difference, std::abs(a - b) / std::abs(b));
+    }
+    const double counted_evaluations = static_cast<double>(counted.roots.evaluations);
+    add(search.counted_name, counted_us, "us");
+    add(search.counted_name + "_certified", counted.roots.certified ? 1 : 0, "bool");
+    add(search.counted_name + "_evaluations", counted_evaluations, "evaluations");
+    add(search.counted_name + "_count_evaluations", counted.count_evaluations, "evaluations");
+    add(search.counted_name + "_characteristic_evaluations", counted.characteristic_evaluations, "evaluations");
+    add(search.counted_name + "_evaluations_per_root",
+        counted_evaluations / std::max(static_cast<double>(counted.roots.roots.size()), 1.0), "evaluations/root");
+    add(search.counted_name + "_to_search_ratio", counted_us / stable_us, "x");
+    add(search.counted_name + "_largest_difference", largest_difference, "relative");
     add(search.name + "_plain", plain_us, "us");
     add(search.name + "_plain_certified", plain_roots.certified ? 1 : 0, "bool");
     add(search.name + "_stable_to_plain_ratio", stable_us / plain_us, "x");

@@ -796,15 +796,23 @@ class NaturalFrequencySearch {
         root = x;
         return true;
       }
+      // Anderson-Bjorck: when the same end is kept twice, its value is scaled by
+      // 1 - f(x) / f(previous x) (the Illinois 1/2 when that is not positive)
       if ((fx < 0) == (flo < 0)) {
+        if (side == -1) {
+          const Scalar m = Scalar(1) - fx / flo;
+          fhi *= m > Scalar(0) ? m : Scalar(0.5);
+        }
         lo = x;
         flo = fx;
-        if (side == -1) fhi /= 2;
         side = -1;
       } else {
+        if (side == 1) {
+          const Scalar m = Scalar(1) - fx / fhi;
+          flo *= m > Scalar(0) ? m : Scalar(0.5);
+        }
         hi = x;
         fhi = fx;
-        if (side == 1) flo /= 2;
         side = 1;
       }
     }
