@@ -23,6 +23,7 @@
 #include <cmath>
 #include <utility>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -37,6 +38,17 @@
 #include "flexarm/types.hpp"
 
 namespace flexarm {
+
+namespace detail {
+/// A number for a message, 6 significant digits (std::to_string prints 1e-7 as 0.000000).
+template <class Scalar>
+std::string format_number(Scalar x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << static_cast<double>(x);
+  return out.str();
+}
+}  // namespace detail
 
 /// Whether a chain qualifies for the count, and if not, which element and field prevent it.
 struct ConservativeCheck {
@@ -62,17 +74,17 @@ ConservativeCheck is_conservative(const BasicChain<Scalar>& chain, const std::st
     const auto& e = chain.element(i);
     if (const auto* j = std::get_if<BasicRotaryJoint<Scalar>>(&e)) {
       if (j->damping + j->velocity_gain != Scalar(0))
-        return {false, where + "/damping + velocity_gain = " + std::to_string(static_cast<double>(j->damping + j->velocity_gain)) +
+        return {false, where + "/damping + velocity_gain = " + detail::format_number(j->damping + j->velocity_gain) +
                            ": a joint damper or velocity feedback moves the eigenvalues off the imaginary axis "
                            "(use find_eigenvalues)"};
       if (j->stiffness + j->position_gain < Scalar(0))
         return {false, where + "/stiffness + position_gain = " +
-                           std::to_string(static_cast<double>(j->stiffness + j->position_gain)) +
+                           detail::format_number(j->stiffness + j->position_gain) +
                            ": a negative joint stiffness can give real eigenvalues (s^2 > 0), which a count of "
                            "natural frequencies does not see (use find_eigenvalues)"};
     } else if (const auto* k = std::get_if<BasicTranslationalSpring<Scalar>>(&e)) {
       if (k->damping != Scalar(0))
-        return {false, where + "/damping = " + std::to_string(static_cast<double>(k->damping)) +
+        return {false, where + "/damping = " + detail::format_number(k->damping) +
                            ": a damper moves the eigenvalues off the imaginary axis (use find_eigenvalues)"};
     }
   }
@@ -542,14 +554,14 @@ NaturalFrequencyCount count_natural_frequencies_below(const BasicChain<Scalar>& 
   if (out.zero_modes > 0) {
     const Scalar floor = detail::WittrickTolerances<Scalar>::rigid_floor() * detail::count_frequency_scale(chain);
     if (omega < floor) {
-      out.message = "omega = " + std::to_string(static_cast<double>(omega)) + " is below " +
-                    std::to_string(static_cast<double>(floor)) + " (1e-6 of the chain's frequency scale), where the " +
+      out.message = "omega = " + detail::format_number(omega) + " is below " +
+                    detail::format_number(floor) + " (1e-6 of the chain's frequency scale), where the " +
                     std::to_string(out.zero_modes) + " rigid-body motion(s) cannot be told from rounding";
       return out;
     }
   }
   if (!detail::wittrick_williams_count(chain, omega, out.member_count, out.sign_count)) {
-    out.message = "the dynamic stiffness is singular at omega = " + std::to_string(static_cast<double>(omega)) +
+    out.message = "the dynamic stiffness is singular at omega = " + detail::format_number(omega) +
                   " and its neighbours: the chain has a part that moves without deforming and without inertia";
     return out;
   }
@@ -643,7 +655,7 @@ class NaturalFrequencySearch {
     ++out_.count_evaluations;
     int members = 0, negatives = 0;
     if (!wittrick_williams_count(chain_, omega, members, negatives)) {
-      fail("the dynamic stiffness is singular at omega = " + std::to_string(static_cast<double>(omega)) +
+      fail("the dynamic stiffness is singular at omega = " + detail::format_number(omega) +
              " and its neighbours: the chain has a part that moves without deforming and without inertia");
       return false;
     }
@@ -681,7 +693,7 @@ class NaturalFrequencySearch {
       hi *= Scalar(2);
     }
     fail("the count stayed at " + std::to_string(count_hi) + " below " + std::to_string(target_) + " up to omega = " +
-           std::to_string(static_cast<double>(hi)));
+           detail::format_number(hi));
     return false;
   }
 
@@ -717,7 +729,7 @@ class NaturalFrequencySearch {
       int count_mid = 0;
       if (!count(mid, count_mid)) return;
       if (iv.lo == Scalar(0) && mid == floor_ && count_mid > out_.zero_modes) {
-        fail("a natural frequency lies below " + std::to_string(static_cast<double>(floor_)) +
+        fail("a natural frequency lies below " + detail::format_number(floor_) +
                " (1e-6 of the chain's frequency scale), where the count cannot tell it from the rigid-body motions");
         return;
       }
@@ -859,7 +871,7 @@ class NaturalFrequencySearch {
     set.evaluations = out_.count_evaluations + out_.characteristic_evaluations;
     set.message = set.certified ? "certified: " + std::to_string(found) + " natural frequencies (" +
                                       std::to_string(out_.zero_modes) + " rigid-body) found and counted below omega = " +
-                                      std::to_string(static_cast<double>(radius))
+                                      detail::format_number(radius)
                                 : "not certified: found " + std::to_string(found) + ", counted " + std::to_string(counted);
     if (!note.empty()) set.message += " (" + note + ")";
   }
