@@ -34,6 +34,7 @@ nlohmann::ordered_json verdict_json(const DesignVerdict<double>& v) {
 }
 // --- the closed loop's mode shapes and step summary (design/design_summary.hpp) ----------------
 nlohmann::ordered_json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }
+/// a port's name, or its kind and element when it has none (row and column names, step summaries)
 std::string port_label(const std::string& name, const char* kind, std::size_t element) {
   return name.empty() ? std::string(kind) + " at element " + std::to_string(element) : name;
 }
@@ -152,12 +153,9 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
     // u = -K y: rows the actuators, columns the sensors, by name (kind and element when unnamed)
     const auto& plant = *result.closed_loop_plant;
     nlohmann::ordered_json k;
-    auto label = [](const std::string& name, const char* kind, std::size_t element) {
-      return name.empty() ? std::string(kind) + " at element " + std::to_string(element) : name;
-    };
     nlohmann::ordered_json rows = nlohmann::ordered_json::array(), columns = nlohmann::ordered_json::array();
-    for (const auto& a : plant.actuators()) rows.push_back(label(a.name, to_string(a.kind), a.element));
-    for (const auto& x : plant.sensors()) columns.push_back(label(x.name, to_string(x.kind), x.element));
+    for (const auto& a : plant.actuators()) rows.push_back(port_label(a.name, to_string(a.kind), a.element));
+    for (const auto& x : plant.sensors()) columns.push_back(port_label(x.name, to_string(x.kind), x.element));
     const auto matrix_json = [](const Eigen::MatrixXd& m) {  // row by row
       nlohmann::ordered_json out = nlohmann::ordered_json::array();
       for (Eigen::Index r = 0; r < m.rows(); ++r) {

@@ -305,12 +305,17 @@ TEST_CASE("B square: any eigenvector basis, a real gain for real data", "[contro
   const auto r = place_poles<double>(a, b, {-2.0, -2.0, -2.0, -2.0});
   REQUIRE(r.status == Status::converged);
   CHECK((a - b * r.K - CM::Identity(4, 4) * -2.0).norm() <= 1e-12 * std::max(1.0, r.K.norm() * b.norm()));
-  // singular B is reported
+  // a singular square B (complex data: the complex SVD's combinations) is placed through its two
+  // independent columns; the bound is the KNV one (kappa eps |A - B K|)
   CM singular = CM::Random(3, 3);
   singular.col(2) = singular.col(0);
-  const auto s = place_poles<double>(CM::Random(3, 3), singular, {-1.0, -2.0, -3.0});
-  CHECK(s.status == Status::failed);
-  CHECK(s.warning.find("singular") != std::string::npos);
+  const CM a3 = CM::Random(3, 3);
+  const std::vector<complex> three{-1.0, -2.0, -3.0};
+  const auto s = place_poles<double>(a3, singular, three);
+  INFO(s.method << " " << s.warning);
+  REQUIRE(s.status == Status::converged);
+  CHECK(s.method.find("2 independent combinations of the 3 inputs") != std::string::npos);
+  CHECK(placement_error(a3, singular, s.K, three) <= 1e-12 * std::max(1.0, s.condition) * std::max(1.0, (a3 - singular * s.K).norm()));
 }
 
 TEST_CASE("a requested pole equal to an open-loop eigenvalue", "[control][placement]") {
@@ -576,5 +581,53 @@ TEST_CASE("several inputs, real data, complex pairs: a dependent first start is 
     double nearest = 1e300;
     for (int k = 0; k < 4; ++k) nearest = std::min(nearest, std::abs(closed.eigenvalues()(k) - p));
     CHECK(nearest <= 1e-10 * std::abs(p));
+  }
+}
+
+TEST_CASE("dependent inputs: B of rank r < m is placed through r independent combinations", "[control][placement][knv]") {
+  // B = [B0, B0 T] has rank r = columns of B0 whatever m (two sensors reading the same modes, in
+  // an observer's dual; more sensors than states). The gains must place the poles of A - B K
+  // (a fresh eigen-solve, bound as in the KNV test above), be real for real data, and have no
+  // part in B's null space (the smallest gains that do it): N^T K = 0 for N spanning null(B),
+  // to rounding of the SVD (1e-12 |K|: the null space is found to n eps relative).
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n01;
+  struct Shape {
+    int n, r, m;
+  };
+  for (const Shape shape : {Shape{4, 2, 4}, Shape{5, 1, 3}, Shape{6, 2, 5}, Shape{3, 2, 6}, Shape{6, 3, 4}}) {
+    for (int trial = 0; trial < 5; ++trial) {
+      const int n = shape.n, r = shape.r, m = shape.m;
+      Eigen::MatrixXd a(n, n), b0(n, r), t(r, m - r);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) a(i, j) = n01(rng);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < r; ++j) b0(i, j) = n01(rng);
+      for (int i = 0; i < r; ++i)
+        for (int j = 0; j < m - r; ++j) t(i, j) = n01(rng);
+      Eigen::MatrixXd b(n, m);
+      b << b0, b0 * t;
+      std::vector<complex> poles{{-1, 1.5}, {-1, -1.5}};
+      for (int i = 2; i < n; ++i) poles.push_back({-2.0 - i, 0});
+      const CM ac = a.cast<complex>(), bc = b.cast<complex>();
+      const auto placed = place_poles<double>(ac, bc, poles);
+      INFO("n " << n << ", rank " << r << ", m " << m << ", trial " << trial << ": " << placed.method << " " << placed.warning);
+      REQUIRE(placed.status == Status::converged);
+      REQUIRE(placed.K.rows() == m);
+      REQUIRE(placed.K.cols() == n);
+      CHECK(placed.method.find("independent combination") != std::string::npos);
+      CHECK(placed.K.imag().cwiseAbs().maxCoeff() <= 1e-12 * placed.K.norm());
+      CHECK(placement_error(ac, bc, placed.K, poles) <=
+            1e-12 * std::max(1.0, placed.condition) * std::max(1.0, (ac - bc * placed.K).norm()));
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(b, Eigen::ComputeFullV);
+      const Eigen::MatrixXd null_space = svd.matrixV().rightCols(m - r);
+      CHECK((null_space.transpose() * placed.K.real()).norm() <= 1e-12 * placed.K.norm());
+    }
+  }
+  // a zero B places nothing, for any number of columns, and says why
+  for (const int m : {2, 5}) {
+    const auto none = place_poles<double>(CM::Identity(3, 3), CM::Zero(3, m), {{-1, 0}, {-2, 0}, {-3, 0}});
+    CHECK(none.status != Status::converged);
+    CHECK_FALSE(none.warning.empty());
   }
 }

@@ -90,6 +90,41 @@ TEST_CASE("an observer on the tip deflection (non-collocated) meets its specific
   }
 }
 
+TEST_CASE("two links with a root strain gauge on each: the compensator meets the specification through rank-2 outputs",
+          "[design][observer]") {
+  // examples/specs/two_link_strain_gauges.json: two motors, both angles and both root bending
+  // moments, no rates. The four sensors read only the two modelled modes' displacements, so the
+  // real modal C (4 x 4) has rank 2 and the observer is placed through two independent output
+  // combinations (place_poles on C^T of rank 2). Every certified root in the checked disc must be
+  // stable and the targets met (the verdict), and, through a second code path, the return
+  // difference det(I + H(s) G(s)) (H the compensator's 2 x 4 transfer function, G the exact
+  // plant's 4 x 2) must be singular at every placed pole: its smallest singular value below
+  // 1e-5 of 1 + |H| |G|, the bound of the tip-deflection case above (poles to the design's 1e-6).
+  const auto spec = shipped("two_link_strain_gauges");
+  REQUIRE(spec.plant.outputs() == 4);
+  REQUIRE(spec.plant.inputs() == 2);
+  const auto result = design(spec.plant, *spec.design);
+  INFO(result.message);
+  REQUIRE(result.status == Status::converged);
+  CHECK(result.specification_met);
+  CHECK(result.verdict.stable);
+  CHECK(result.higher_modes_certified);
+  REQUIRE(result.compensator);
+  CHECK(result.compensator->states() == 4);
+  int placed = 0;
+  for (const auto& m : result.higher_modes) {
+    if (!m.placed) continue;
+    ++placed;
+    INFO("placed root " << m.eigenvalue);
+    const auto h = result.compensator->evaluate(m.eigenvalue);
+    const ComplexMatrix<double> g = transfer_function(spec.plant, m.eigenvalue);
+    const ComplexMatrix<double> d = ComplexMatrix<double>::Identity(2, 2) + h.gain * g;
+    Eigen::JacobiSVD<ComplexMatrix<double>> svd(d);
+    CHECK(svd.singularValues()(1) <= 1e-5 * (1.0 + h.gain.norm() * g.norm()));
+  }
+  CHECK(placed == 8);  // 4 targets and 4 observer poles, conjugates included
+}
+
 TEST_CASE("an observer's spillover into an undamped mode is reported, and the FE model sees it too", "[design][observer][fe]") {
   // The paper's arm has no damping at all: an observer on a two-state model meets its targets
   // (converged) but drives the unmodelled first flexible mode unstable. The verdict must say so

@@ -265,3 +265,40 @@ TEST_CASE("the shipped two_link_three_sensors spec: two angles and one rate for 
   for (const auto& z : fe_roots)
     if (std::abs(z) < 10.0) CHECK(z.real() < 0.0);
 }
+
+TEST_CASE("the shipped three_joint_space_arm spec: three motors and their rates, SI units and a 14.5 t payload",
+          "[design][static_output][fe]") {
+  // examples/specs/three_joint_space_arm.json: 3 motors, 3 joint rates, model order 4 (the two
+  // payload modes at 0.33 and 1.34 rad/s). m p = 9 >= n = 4 conditions: all four targets are
+  // placed by the exact pole conditions and the certified closed loop meets the specification.
+  // Independently, the FE closed loop (Hermite cubics, the same 3 x 3 gains) has a root within
+  // 2e-5 relative of each target. Its error here is rounding in QZ, not discretisation: the
+  // pencil of element stiffnesses ~EI/h^3 (1e8) against a 14.5 t payload and rotational masses
+  // ~mu h^3 spreads as h^-6, and the distance to the first pair grows with refinement (measured:
+  // 7e-6 relative at 4 elements per beam, 1.7e-5 at 8, 6e-4 at 16), while the payload modes,
+  // governed by the joints and the payload, are resolved by 4 elements. So 4 elements, and a
+  // bound of three times the measured floor. Nothing in the FE model below 100 rad/s (the lightly
+  // damped 50.9 rad/s bending mode included) is unstable.
+  const ArmSpec spec = load_spec(std::string(FLEXARM_SOURCE_DIR) + "/examples/specs/three_joint_space_arm.json");
+  REQUIRE(spec.design.has_value());
+  REQUIRE(spec.plant.inputs() == 3);
+  REQUIRE(spec.plant.outputs() == 3);
+  const auto result = design(spec.plant, *spec.design);
+  INFO(result.message);
+  REQUIRE(result.status == Status::converged);
+  CHECK(result.specification_met);
+  CHECK(result.unplaced_targets.empty());
+  CHECK(result.higher_modes_certified);
+  REQUIRE(result.gains.rows() == 3);
+  REQUIRE(result.gains.cols() == 3);
+  const auto fe_roots = fe_static_feedback_roots(spec.plant, result.gains, 4);
+  for (const auto& t : result.targets) {
+    INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
+    CHECK(nearest_distance(fe_roots, t) <= 2e-5 * std::abs(t));
+  }
+  for (const auto& z : fe_roots)
+    if (std::abs(z) < 100.0) {
+      INFO("FE root " << z);
+      CHECK(z.real() < 0.0);
+    }
+}

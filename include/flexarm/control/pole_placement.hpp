@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -1114,6 +1115,40 @@ PolePlacement<Scalar> place_poles_single_input(const Eigen::Matrix<Complex<Scala
 
 namespace detail {
 
+/// The independent combinations of B's columns when they are fewer than its columns: V_r (m x r)
+/// of B = U S V^H, r = rank B (singular values above n eps times the largest, as in the KNV
+/// check), or nothing when B has full column rank or is zero. The combinations are real when
+/// B's rows come in conjugate pairs (a real system, or the complex modal form of one): then
+/// B^H B = Re(B^H B) = [Re B; Im B]^T [Re B; Im B], and the real SVD of the stacked matrix has B's
+/// singular values and real right singular vectors, so that gains spread back with them stay
+/// real in physical coordinates.
+template <class Scalar>
+std::optional<PlacementMatrix<Scalar>> independent_inputs(const PlacementMatrix<Scalar>& b) {
+  using R = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const int n = static_cast<int>(b.rows()), m = static_cast<int>(b.cols());
+  const Scalar eps = NumericTraits<Scalar>::epsilon();
+  const PlacementMatrix<Scalar> gram = b.adjoint() * b;
+  // rounding leaves an imaginary part of a few eps |B|^2 in a conjugate-paired Gram matrix
+  const bool real_gram = gram.imag().norm() <= Scalar(64) * Scalar(n) * eps * gram.norm();
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sv;
+  PlacementMatrix<Scalar> v;
+  if (real_gram) {
+    R stacked(2 * n, m);
+    stacked << b.real(), b.imag();
+    Eigen::JacobiSVD<R> svd(stacked, Eigen::ComputeThinV);
+    sv = svd.singularValues();
+    v = svd.matrixV().template cast<Complex<Scalar>>();
+  } else {
+    Eigen::JacobiSVD<PlacementMatrix<Scalar>> svd(b, Eigen::ComputeThinV);
+    sv = svd.singularValues();
+    v = svd.matrixV();
+  }
+  int r = 0;
+  while (r < m && sv(r) > Scalar(n) * eps * sv(0)) ++r;
+  if (r == 0 || r == m) return std::nullopt;
+  return PlacementMatrix<Scalar>(v.leftCols(r));
+}
+
 /// B square and invertible: any eigenvector basis works; X = I (or, for real data and
 /// conjugate-closed poles, the 2x2 real blocks [sigma, omega; -omega, sigma], whose
 /// eigenvectors are orthonormal) gives the closed loop M with cond X = 1, K = B^{-1} (A - M).
@@ -1438,8 +1473,9 @@ bool knv_conjugate_sweeps(const std::vector<EigenvectorSpace<Scalar>>& space, co
 ///
 /// \brief The state feedback u = -K x that puts the eigenvalues of A - B K at `poles`.
 /// \param a the n x n system matrix A (1/time)
-/// \param b the n x m input matrix B, 1 <= m <= n (state units per input unit and time); one
-///   input goes to place_poles_single_input, m = n to the square solve
+/// \param b the n x m input matrix B, m >= 1 (state units per input unit and time); one input
+///   goes to place_poles_single_input, m = n to the square solve; dependent columns (rank
+///   r < m, any m) are placed through their r independent combinations, K = V_r K_r
 /// \param poles the n requested closed-loop poles (1/time); closed under conjugation for a real K
 /// \param options tolerances: pole_tolerance (the accuracy goal of `converged`), sweeps, warnings
 /// \return K (m x n, input units per state unit) with the achieved poles, their worst relative
@@ -1466,10 +1502,29 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
   const int n = static_cast<int>(a.rows());
   const int m = static_cast<int>(b.cols());
   FLEXARM_CHECK(a.cols() == n && b.rows() == n, "A, B", "A must be n x n and B n x m");
-  FLEXARM_CHECK(m >= 1 && m <= n, "B", "needs between 1 and n columns");
+  FLEXARM_CHECK(m >= 1, "B", "needs at least one column");
   FLEXARM_CHECK(static_cast<int>(poles.size()) == n, "poles", "need " << n << " poles, got " << poles.size());
   FLEXARM_CHECK(detail::all_finite<Scalar>(a) && b.allFinite(), "A, B", "must be finite");
   for (const auto& p : poles) FLEXARM_CHECK(detail::is_finite(std::abs(p)), "poles", "must be finite");
+  // Dependent inputs (B of rank r < m, e.g. two sensors that read the same combination of
+  // modes, in an observer's dual problem): place with the r independent combinations B V_r and
+  // spread the gains back, K = V_r K_r. Then B K = (B V_r) K_r exactly, so the closed loop and
+  // its achieved poles are those of the placement, and K has no part in B's null space (the
+  // smallest gains that do it).
+  if (m > 1)
+    if (const auto v = detail::independent_inputs<Scalar>(b)) {
+      PolePlacement<Scalar> out = place_poles<Scalar>(a, M(b * *v), poles, options);
+      if (out.K.rows() == v->cols()) out.K = *v * out.K;
+      const auto r = v->cols();
+      out.method += " on " + std::to_string(r) + " independent combination" + (r == 1 ? "" : "s") + " of the " +
+                    std::to_string(m) + " inputs (B has rank " + std::to_string(r) + ")";
+      return out;
+    }
+  if (m > n) {  // more columns than states are always dependent: only a zero B is left here
+    PolePlacement<Scalar> out;
+    out.warning = "B is zero: no input reaches the states";
+    return out;
+  }
   if (m == 1) return place_poles_single_input<Scalar>(a, b.col(0), poles, options);
   if (m == n) return detail::place_square<Scalar>(a, b, poles, options);
 

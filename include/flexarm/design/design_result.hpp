@@ -22,7 +22,9 @@ struct DesignIteration {
   /// chain as given), tracked to the targets; conjugates included.
   std::vector<Complex<Scalar>> true_poles;
   /// Eigenvalues of the modal model this iteration designed on (the previous true poles), and the
-  /// model's poles after placement (equal to the targets up to the placement's accuracy).
+  /// model's poles after placement (equal to the targets up to the placement's accuracy). Static
+  /// feedback from fewer sensors than model states fits no model: model_poles is empty there and
+  /// placed_poles are the targets whose exact pole conditions were solved.
   std::vector<Complex<Scalar>> model_poles, placed_poles;
   /// Observer designs: the poles asked of the model (targets, then observer targets), corrected
   /// by what the exact closed loop missed; empty for static feedback (it asks for the targets).
@@ -32,7 +34,7 @@ struct DesignIteration {
   Scalar position_gain = 0, velocity_gain = 0;
   /// m x p: the output feedback u = -K y the design has added to the plant so far (DesignResult::gains)
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> gains;
-  Scalar fit_residual = 0;
+  Scalar fit_residual = 0;  ///< of the modal model's B (0 where no model is fitted)
   Scalar condition = 0;       ///< of the placement (PolePlacement::condition)
   Scalar error = 0;           ///< max over targets of |true pole - target|
   Scalar relative_error = 0;  ///< max over targets of |true pole - target| / |target|: the stopping rule's

@@ -355,8 +355,7 @@ void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDes
     }
   }
   DesignIteration<Scalar> it;
-  it.index = 1;
-  it.model_poles = result.iterations[0].true_poles;
+  it.index = 1;  // no model_poles: no modal model is fitted
   result.gains = solution.gains;
   auto closed = plant.with_output_feedback(solution.gains);
   // seeds: the placed targets (true roots now, to Newton's accuracy), their mirror images -lambda
