@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -158,39 +159,41 @@ TEST_CASE("the residual `relative` is ~0 at roots and O(1) away from them", "[ch
     const auto between = characteristic(beam, complex(0, static_cast<double>((b + 1.5L) * (b + 1.5L))));
     INFO("b = " << static_cast<double>(b) << ": relative at the root " << at_root.relative << ", between roots "
                 << between.relative);
-    // At the rounded root the floor is not |beta| eps but ~0.4 |beta|^2 eps (measured 8e-13
-    // at b = 93): `relative` divides by the largest Plucker coordinate, and the coordinates
-    // carry different units (products of two of [-w], [psi], [M], [V]), so the rounding noise
-    // of the demanded minor is magnified by a unit-dependent factor, ~kappa^2 = b^2 here (see
-    // the known-issue case below). 16 b^2 eps: a margin of ~40 over the measured floor.
-    CHECK(at_root.relative <= 16 * static_cast<double>(b * b) * std::numeric_limits<double>::epsilon());
+    // `relative` is |D| over the magnitudes of its terms (docs/residual.md). At the exact root
+    // it is the evaluation's rounding, a few eps; at the root rounded to double (s = i b^2 with
+    // one rounding, relative error <= eps/2) it adds |s dD/ds| / D_terms times that error, and
+    // |s dD/ds| ~ (b / 2) |dD/db| ~ (b / 2) times D's terms, so the floor grows like b eps
+    // (measured 0.27 b eps up to b = 93, 20 eps). 4 b eps: a margin of ~15. (The former
+    // residual, |D| over the largest propagated minor, had a floor of ~0.4 b^2 eps: its minors
+    // carry different units.)
+    CHECK(at_root.relative <= 4 * static_cast<double>(b) * std::numeric_limits<double>::epsilon());
     // half a mode spacing away, the propagated plane is far from the demanded one
     CHECK(between.relative >= 1e-3);
   }
 }
 
-TEST_CASE("known issue: `relative` is not dimensionless", "[chain][characteristic][!shouldfail]") {
-  // [!shouldfail]: this is expected to fail until `relative` is made dimensionless, and the
-  // suite fails if it starts to pass, so that the fix removes the tag (a [!mayfail] tag hid
-  // both outcomes). Not fixed here: `relative` is every root's reported residual and the
-  // search's exact-root test (search.hpp), so normalising the minors by the units of the
-  // states (w ~ L, psi ~ 1, M ~ EI / L, V ~ EI / L^2) changes residuals that the design,
-  // modal and CLI outputs report; that belongs with their owners. Scaling EI and mu together by 1e6
-  // leaves every eigenvalue (and the mode shapes) unchanged, but the Plucker coordinates
-  // propagated by characteristic() mix minors with the units of 1, L, EI, EI^2 ..., so their
-  // largest entry - the normaliser of `relative` - changes with the units: the residual at the
-  // same root grows ~1e6-fold (measured 7e-14 -> 4e-8 over the first 20 cantilever roots),
-  // and L = 1e-3 grows it ~1e3-fold. A dimensionless residual must not depend on the units.
-  double residual_unit = 0, residual_scaled = 0;
-  for (double scale : {1.0, 1e6}) {
-    const auto found = roots_of(Chain({Beam{1.0, scale, scale}}, Boundary::clamped, Boundary::free), 20);
+TEST_CASE("`relative` is dimensionless: the same floor at the roots in other units", "[chain][characteristic]") {
+  // Formerly a [!shouldfail] known issue: `relative` divided |D| by the largest propagated
+  // minor, and the minors mix the units 1, L, EI, EI^2 ..., so scaling EI and mu together by
+  // 1e6 (which leaves every eigenvalue and mode shape unchanged) grew the residual at the same
+  // roots ~1e6-fold (7e-14 -> 4e-8 over the first 20 cantilever roots), and L = 1e-3 ~1e3-fold.
+  // Now it is |D| over the magnitudes of D's terms, which a change of units scales alike
+  // (docs/residual.md): in every case the worst of the first 20 roots (10 pairs, b <= 29.9) is
+  // below the rounding floor of the previous test case, 4 b eps <= 2.7e-14 (measured <= 20 eps
+  // over 30 roots). It also stays within a factor 100 of the unit chain's (the old check, which
+  // failed by ~1e4).
+  double residual_unit = 0;
+  for (const auto& [length, scale] : {std::pair{1.0, 1.0}, std::pair{1.0, 1e6}, std::pair{1e-3, 1.0}, std::pair{1e3, 1e-6}}) {
+    const auto found = roots_of(Chain({Beam{length, scale, scale}}, Boundary::clamped, Boundary::free), 20);
     REQUIRE(found.certified);
     double worst = 0;
     for (const auto& r : found.roots) worst = std::max(worst, r.residual);
-    (scale == 1.0 ? residual_unit : residual_scaled) = worst;
+    if (length == 1.0 && scale == 1.0) residual_unit = worst;
+    INFO("L = " << length << ", EI = mu = " << scale << ": worst residual of the first 20 roots " << worst
+                << " (EI = mu = L = 1: " << residual_unit << ")");
+    CHECK(worst <= 2.7e-14);
+    CHECK(worst <= 100 * std::max(residual_unit, std::numeric_limits<double>::epsilon()));
   }
-  INFO("worst residual of the first 20 roots: EI = mu = 1: " << residual_unit << ", EI = mu = 1e6: " << residual_scaled);
-  CHECK(residual_scaled <= 100 * residual_unit);
 }
 
 TEST_CASE("trap 1: the plain product loses all digits at high frequency, the compound does not", "[chain][characteristic]") {

@@ -16,6 +16,8 @@
 #include <limits>
 #include <utility>
 
+#include <Eigen/Core>
+
 #include "flexarm/types.hpp"
 
 namespace flexarm::detail {
@@ -71,5 +73,92 @@ Scalar apply_lumped_compound(const TransferMatrix<Scalar>& t, CompoundVector<Sca
   y = compound2(scaled) * y;
   return Scalar(2) * log(big);
 }
+
+// --- the magnitudes of the terms (the residual of CharacteristicValue, docs/residual.md) ----
+
+/// The magnitudes of the terms of the propagated minors: a real 6-vector that goes through the
+/// same steps as the Plucker vector with every factor replaced by its magnitude and every
+/// subtraction by an addition (a running error bound, Higham, Accuracy and Stability of
+/// Numerical Algorithms, sec. 3.3). Complex magnitudes are |Re| + |Im|, which is
+/// submultiplicative (|ab| <= |a| |b|) and scales with a real positive factor, so the vector
+/// transforms with a change of units exactly as the minors do.
+template <class Scalar>
+using TermVector = Eigen::Matrix<Scalar, 6, 1>;
+
+/// |Re z| + |Im z|: within sqrt(2) of |z|, and bounds it from above.
+template <class Scalar>
+Scalar magnitude(const Complex<Scalar>& z) {
+  using std::abs;
+  return abs(z.real()) + abs(z.imag());
+}
+
+/// ya <- |C2|(ta) ya with |C2|(ta)[(i,j),(k,l)] = ta_ik ta_jl + ta_il ta_jk: the magnitudes of
+/// the two products that form each minor of a T whose entries have magnitudes ta (the terms of
+/// compound2(t) * y and of apply_compound2(t, y) alike).
+template <class Scalar>
+void apply_compound2_terms(const Eigen::Matrix<Scalar, 4, 4>& ta, TermVector<Scalar>& ya) {
+  Scalar z[4][4];
+  for (int i = 0; i < 4; ++i) {
+    z[i][0] = ta(i, 1) * ya(0) + ta(i, 2) * ya(1) + ta(i, 3) * ya(2);
+    z[i][1] = ta(i, 0) * ya(0) + ta(i, 2) * ya(3) + ta(i, 3) * ya(4);
+    z[i][2] = ta(i, 0) * ya(1) + ta(i, 1) * ya(3) + ta(i, 3) * ya(5);
+    z[i][3] = ta(i, 0) * ya(2) + ta(i, 1) * ya(4) + ta(i, 2) * ya(5);
+  }
+  for (int p = 0; p < 6; ++p) {
+    const auto [i, l] = kPairs[static_cast<std::size_t>(p)];
+    ya(p) = z[i][0] * ta(l, 0) + z[i][1] * ta(l, 1) + z[i][2] * ta(l, 2) + z[i][3] * ta(l, 3);
+  }
+}
+
+/// The terms of apply_lumped_compound(t, y): the same scaling by the largest entry where it
+/// applies, so that ya and y keep one common scale.
+template <class Scalar>
+void apply_lumped_compound_terms(const TransferMatrix<Scalar>& t, TermVector<Scalar>& ya) {
+  using std::sqrt;
+  Eigen::Matrix<Scalar, 4, 4> ta;
+  Scalar big = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      ta(i, j) = magnitude(t(i, j));
+      big = std::max(big, ta(i, j));
+    }
+  const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+  if (big > limit) ta /= big;
+  apply_compound2_terms(ta, ya);
+}
+
+/// The terms of a beam's exponential-form compound (BeamCompound in beam_functions.hpp; BC is
+/// that type): the magnitudes of its factors, and apply() written out as BeamCompound::apply
+/// with every product and sum replaced by one of magnitudes (a factor 1 +- i counts as 2).
+/// Like the value, the terms carry exp(-rho).
+template <class Scalar>
+struct BeamCompoundTerms {
+  Scalar e0 = 0, e2 = 0, e3 = 0, e5 = 0, e14_4 = 0;
+  Scalar in0 = 0, in1 = 0, in23 = 0, in4 = 0, in5 = 0, out0 = 0, out1 = 0, out23 = 0, out4 = 0, out5 = 0;
+
+  BeamCompoundTerms() = default;
+  template <class BC>
+  explicit BeamCompoundTerms(const BC& c)
+      : e0(magnitude(c.e0)), e2(magnitude(c.e2)), e3(magnitude(c.e3)), e5(magnitude(c.e5)), e14_4(c.e14_4),
+        in0(magnitude(c.in0)), in1(magnitude(c.in1)), in23(magnitude(c.in23)), in4(magnitude(c.in4)),
+        in5(magnitude(c.in5)), out0(magnitude(c.out0)), out1(magnitude(c.out1)), out23(magnitude(c.out23)),
+        out4(magnitude(c.out4)), out5(magnitude(c.out5)) {}
+
+  void apply(TermVector<Scalar>& ya) const {
+    const Scalar a0 = ya(0) * in0, a1 = ya(1) * in1, a4 = ya(4) * in4, a5 = ya(5) * in5;
+    const Scalar a23 = (ya(2) + ya(3)) * in23;                  // a_sum and a_diff alike
+    const Scalar x = Scalar(2) * (a0 + a5) + Scalar(2) * a23;  // x and iy
+    const Scalar p = Scalar(2) * (a4 + a1);                     // p and q
+    const Scalar z05 = (p + x) * (e0 + e5), z23 = (x + p) * (e2 + e3);
+    const Scalar w = Scalar(2) * (a23 + a0 + a5) * e14_4;  // z1 + z4
+    const Scalar g = Scalar(2) * (z05 + z23);              // g and h
+    ya(0) = (g + w) * out0;
+    ya(1) = (z23 + z05) * out1;
+    ya(2) = (g + w) * out23;
+    ya(3) = (g + w) * out23;
+    ya(4) = (z05 + z23) * out4;
+    ya(5) = (g + w) * out5;
+  }
+};
 
 }  // namespace flexarm::detail

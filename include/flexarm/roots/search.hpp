@@ -27,7 +27,8 @@ namespace flexarm {
 template <class Scalar>
 struct Root {
   Complex<Scalar> value;
-  /// Dimensionless residual of the characteristic function at the root (CharacteristicValue::relative).
+  /// Residual of the characteristic function at the root (CharacteristicValue::relative: |D|
+  /// over the magnitudes of its terms, the same number in any units; docs/residual.md).
   Scalar residual = 0;
   /// Muller iterations of the run that found the root (its conjugate shares them); 0 for a
   /// root at s = 0, which is counted by the argument principle, not iterated to.
@@ -514,7 +515,7 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
 template <class Scalar>
 RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSearchOptions<Scalar>& options = {}) {
   return find_eigenvalues_of(
-      chain, [&chain](const Complex<Scalar>& s) { return characteristic(chain, s).value; }, options);
+      chain, [&chain](const Complex<Scalar>& s) { return characteristic_value(chain, s); }, options);
 }
 
 }  // namespace flexarm
