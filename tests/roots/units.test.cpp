@@ -141,8 +141,10 @@ TEST_CASE("a change of units changes no root and no residual", "[roots][units]")
       // largest root found: a ratio of two numbers that the change of units scales alike, so
       // it changes only by rounding. Rounded parameters and intermediates perturb D by a few
       // eps of its terms (times |beta| for a beam, |beta| <= 9 here), so eta moves by that much
-      // in absolute terms (it is itself |D| / terms); with powers of two only the logarithms
-      // of the scale factors round. Measured: <= 34 eps over all cases; bound 256 eps.
+      // in absolute terms (it is itself |D| / terms); with powers of two only the square root
+      // of an odd power of two in beta and the renormalisations by non-powers of two round.
+      // Measured: <= 8 eps over all cases (0 on the SI arm and on the chain without beams for
+      // a = 2^-3, m = 2^5, t = 2^-4, where every operation is scaled exactly); bound 256 eps.
       double worst_point = 0;
       for (double r : {1e-3, 1e-2, 0.1, 0.3, 1.0, 3.0})
         for (double angle : {0.5, 0.55, 0.7, 0.95}) {
@@ -153,8 +155,8 @@ TEST_CASE("a change of units changes no root and no residual", "[roots][units]")
           worst_point = std::max(worst_point, std::abs(eta - eta_scaled));
         }
       // (b) the roots: the same after conversion. With powers of two the parameters are exact and
-      // every operation is the original's scaled by a power of two except the logarithms of the
-      // log scales, which round: the roots agree to a few eps (measured <= 1.9 eps), bound
+      // the values of D are the original's scaled by a power of two, but the logarithms of their
+      // log scales (which Muller compares) round: the roots agree to a few eps (measured <= 1.9 eps), bound
       // 32 eps. With decimal factors each parameter carries one or two roundings, which move a
       // simple root by a few eps (measured <= 2.8 eps), bound 64 eps. Either bound is far below
       // a unit effect: the former residual moved ~1e6-fold across these units.
@@ -171,7 +173,7 @@ TEST_CASE("a change of units changes no root and no residual", "[roots][units]")
                      << found.roots[k].residual);
         CHECK(err <= bound);
         // both residuals at rounding (measured <= 1.1e-15 over all cases): the same number to
-        // rounding, in absolute terms, as in (a)
+        // rounding, in absolute terms, as in (a), although the roots differ by a few eps
         CHECK(found.roots[k].residual <= 1e-12);
         CHECK(std::abs(found.roots[k].residual - reference.roots[k].residual) <= 256 * kEps);
         worst_root = std::max(worst_root, err);

@@ -181,10 +181,13 @@ CharacteristicValue<Scalar> propagate_characteristic(const BasicChain<Scalar>& c
     // |d| <= 1; its square is exact enough unless it underflows (then hypot; detail/tolerances.hpp)
     const Scalar d2 = d.real() * d.real() + d.imag() * d.imag();
     const Scalar size = d2 > Tolerances<Scalar>::square_underflow() ? sqrt(d2) : abs(d);
-    // eta = |y_out| / (ya_out 2^terms_exponent), |y_out| = |d| norm, in logarithms (the ratio
-    // of the stored numbers may leave the range by the power of two); at most 1 but for rounding
+    // eta = |y_out| / (ya_out 2^terms_exponent), |y_out| = |d| norm: norm <= ~hi and, where
+    // ya_out >= lo, norm / ya_out <= ~hi^2 (1e154 for double) is finite, and the power of two is
+    // exact (ldexp); a smaller ya_out goes through logarithms. At most 1 but for rounding.
     Scalar eta = 0;
-    if (size > Scalar(0) && ya(out) > Scalar(0))
+    if (size > Scalar(0) && ya(out) >= lo)
+      eta = std::min(Scalar(1), ldexp(size * (norm / ya(out)), -terms_exponent));
+    else if (size > Scalar(0) && ya(out) > Scalar(0))
       eta = std::min(Scalar(1), exp(log(size) + log(norm) - log(ya(out)) -
                                     Scalar(terms_exponent) * Scalar(0.69314718055994530941723212145817657L)));
     else if (size > Scalar(0))
@@ -198,7 +201,7 @@ CharacteristicValue<Scalar> propagate_characteristic(const BasicChain<Scalar>& c
 /// D(s) and its residual (CharacteristicValue::relative) by propagating the Plucker
 /// coordinates of the left end's admissible 2-plane through the compound of each element
 /// (detail/compound.hpp explains why this keeps full precision), and beside them the magnitudes
-/// of their terms for the residual (about 1.5 times the cost of characteristic_value).
+/// of their terms for the residual (about 1.1 times the cost of characteristic_value on Fig. 4-1).
 /// Cost of the value: one 6-vector update per element; beams use one square root of s, two
 /// real exps and two sincos (their growth is carried as log scales, never multiplied in),
 /// shared by consecutive identical beams.
