@@ -10,7 +10,9 @@
 /// a 10 000-point step response of the case-2 design from 50 poles and the remainder (the pole
 /// expansion and the evaluation timed separately), and the exact G(j omega) of a three-joint arm
 /// at 10 000 frequencies, as evaluations per second on one core; and the same searches of the
-/// two conservative chains by the Wittrick-Williams count (issue 13, item 1: ww_*).
+/// two conservative chains by the Wittrick-Williams count (issue 13, item 1: ww_*). Each design
+/// line comes with its characteristic evaluations and det-times, seeded and from scratch (issue
+/// 13, items 2 and 5).
 ///
 /// Prints one figure per line, `name: value unit`, each the median over repeated samples (the
 /// repeat count is chosen so that a figure takes about 0.3 s; --quick: about 0.03 s, for CI
@@ -372,17 +374,42 @@ int main(int argc, char** argv) {
     add("g_fig41_per_point", 1e3 * g_ms / n, "us");
   }
 
-  // ---- one design run of a shipped spec: time and iterations; returns the spec and result
+  // ---- one design run of a shipped spec: time and iterations; the characteristic evaluations
+  // of all its root searches (DesignSearchLog) and its time in det-times (the design's time over
+  // one `det` of the Fig. 4-1 chain, characteristic_fig41, measured above in the same run: a
+  // figure that does not depend on the machine), each with the searches seeded from the previous
+  // iterate's roots (DesignSpec::seed_searches, the default) and from scratch; returns the spec
+  // and the (seeded) result
   const auto time_design = [&](const std::string& name, const std::string& file, DesignResult<double>& result) {
     ArmSpec spec = load_spec(std::string(FLEXARM_EXAMPLES_DIR) + "/specs/" + file);
     Settings design_settings = settings;
     design_settings.samples = std::max(3, settings.samples / 3);
+    DesignSpec unseeded = *spec.design;
+    unseeded.seed_searches = false;
+    DesignResult<double> scratch;
     const double design_ms = 1e3 * median_seconds(design_settings, [&] {
       result = design(spec.plant, *spec.design);
       do_not_optimize(result);
     });
+    const double unseeded_ms = 1e3 * median_seconds(design_settings, [&] {
+      scratch = design(spec.plant, unseeded);
+      do_not_optimize(scratch);
+    });
+    DesignSearchLog seeded_log, unseeded_log;
+    design(spec.plant, *spec.design, {}, &seeded_log);
+    design(spec.plant, unseeded, {}, &unseeded_log);
     add(name, design_ms, "ms");
     add(name + "_iterations", static_cast<double>(result.iterations.size() - 1), "iterations");  // [0]: the start
+    add(name + "_det_times", 1e6 * design_ms / stable_ns, "det-times");
+    add(name + "_evaluations", static_cast<double>(seeded_log.evaluations()), "evaluations");
+    add(name + "_searches", static_cast<double>(seeded_log.searches.size()), "searches");
+    add(name + "_searches_certified", seeded_log.all_certified() ? 1 : 0, "bool");
+    add(name + "_unseeded", unseeded_ms, "ms");
+    add(name + "_unseeded_det_times", 1e6 * unseeded_ms / stable_ns, "det-times");
+    add(name + "_unseeded_evaluations", static_cast<double>(unseeded_log.evaluations()), "evaluations");
+    add(name + "_seeded_to_unseeded_evaluations", static_cast<double>(seeded_log.evaluations()) /
+                                                      static_cast<double>(std::max(1L, unseeded_log.evaluations())),
+        "x");
     return spec;
   };
 

@@ -107,16 +107,19 @@ GainUpdate<Scalar> model_update(const BasicPlant<Scalar>& current, const std::ve
   return out;
 }
 
-/// The exact one-joint design, if the plant and targets allow it (two target poles).
+/// The exact one-joint design, if the plant and targets allow it (two target poles); `search`
+/// carries the seeds (design(): the loop's closed-loop roots, which meet the same targets).
 template <class Scalar>
 std::optional<ExactDesign<Scalar>> exact_design(const BasicPlant<Scalar>& plant, std::size_t joint,
                                                 const std::vector<Complex<Scalar>>& targets,
-                                                const RootSearchOptions<Scalar>& search, const VerdictOptions<Scalar>& judge) {
+                                                const RootSearchOptions<Scalar>& search, const VerdictOptions<Scalar>& judge,
+                                                DesignSearchLog* log) {
   if (targets.size() != 2) return std::nullopt;
   ExactDesign<Scalar> out;
   out.gains = exact_joint_gains(plant.chain(), joint, targets);
   if (out.gains.status == Status::converged) {
-    const auto roots = find_eigenvalues(plant.chain().with_joint_gains(joint, out.gains.position_gain, out.gains.velocity_gain), search);
+    const auto roots =
+        logged_search(plant.chain().with_joint_gains(joint, out.gains.position_gain, out.gains.velocity_gain), search, -1, log);
     out.verdict = judge_closed_loop(roots, targets, judge);
   }
   return out;
@@ -146,9 +149,10 @@ template <class Scalar>
 void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
                                             const std::vector<Complex<Scalar>>& all_targets, const RootSearchOptions<Scalar>& search,
                                             const VerdictOptions<Scalar>& judge, RootSet<Scalar> open_roots, DesignResult<Scalar>& result,
-                                            const std::function<void(const DesignIteration<Scalar>&)>& on_iteration) {
+                                            const std::function<void(const DesignIteration<Scalar>&)>& on_iteration,
+                                            DesignSearchLog* log) {
   const std::size_t reported = result.iterations.size();
-  auto outcome = observer_iterations(plant, spec, all_targets, search, std::move(open_roots), result);
+  auto outcome = observer_iterations(plant, spec, all_targets, search, std::move(open_roots), result, log);
   if (on_iteration)
     for (std::size_t k = reported; k < result.iterations.size(); ++k) on_iteration(result.iterations[k]);
   result.gains = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>::Zero(plant.inputs(), plant.outputs());
@@ -201,6 +205,9 @@ void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSp
 /// \param plant the arm with its initial gains, p sensors (at least one) and m actuators
 /// \param spec targets (1/time) and options
 /// \param on_iteration called with each iteration as it completes (progress output), if given
+/// \param searches if given, every root search of the design is entered there (iteration,
+///   evaluations, seeded, certified): the cost of the design, and what DesignSpec::seed_searches
+///   saves
 /// \return the iterations, the final gains K (m x p), the verdict; non-convergence is a status,
 ///   not an error
 /// \throws invalid_argument for a plant or spec the loop cannot take (static feedback that can
@@ -213,7 +220,8 @@ void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSp
 /// \endcode
 template <class Scalar>
 DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
-                            const std::function<void(const DesignIteration<Scalar>&)>& on_iteration = {}) {
+                            const std::function<void(const DesignIteration<Scalar>&)>& on_iteration = {},
+                            DesignSearchLog* searches = nullptr) {
   using C = Complex<Scalar>;
   using Gains = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   DesignResult<Scalar> result;
@@ -248,7 +256,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   RootSearchOptions<Scalar> search;
   search.count = std::max(static_cast<int>(all_targets.size()) + 2, spec.check_modes);
 
-  auto true_roots = find_eigenvalues(current, search);
+  auto true_roots = detail::logged_search(current, search, 0, searches);
   // iteration 0: the dominant poles are the lowest-frequency ones
   DesignIteration<Scalar> it0;
   for (int k = 0; k < spec.model_order && k < static_cast<int>(true_roots.roots.size()); ++k)
@@ -262,7 +270,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   result.iterations.push_back(it0);
   if (on_iteration) on_iteration(it0);
   if (observer) {
-    detail::finish_observer_design(plant, spec, all_targets, search, judge, std::move(true_roots), result, on_iteration);
+    detail::finish_observer_design(plant, spec, all_targets, search, judge, std::move(true_roots), result, on_iteration, searches);
     return result;
   }
   if (partial_static) {
@@ -274,6 +282,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   std::vector<C> dominant = it0.true_poles;
   std::size_t best = 0;  // the iterate with the smallest error
   auto best_roots = true_roots;
+  auto current_roots = true_roots;  // the certified roots of `current`: the next searches' seeds
   BasicPlant<Scalar> best_plant = current;
   int growing = 0;
   result.status = Status::max_iterations;
@@ -293,19 +302,24 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
       break;
     }
     it.placed_poles = update.placed_poles;
-    // step control: the full increment, halved while it makes the error grow
+    // step control: the full increment, halved while it makes the error grow. Every trial's
+    // search is seeded with the model's placed poles (where the update moves the dominant ones:
+    // often further than a seed's reach from where they were, a quarter of their size) and all
+    // the current roots (the other roots barely move)
     const Scalar previous_error = result.iterations.back().relative_error;
     std::vector<C> tracked;
     BasicPlant<Scalar> trial = current;
+    const auto trial_search = detail::seeded_options(search, spec.seed_searches, update.placed_poles, &current_roots);
     for (int halving = 0;; ++halving) {
       trial = current.with_output_feedback(it.step * update.gains);
-      true_roots = find_eigenvalues(trial, search);
+      true_roots = detail::logged_search(trial, trial_search, iteration, searches);
       tracked = detail::track(true_roots.roots, result.targets);
       std::tie(it.error, it.relative_error) = detail::target_error(tracked, result.targets);
       if (it.relative_error <= previous_error || halving == spec.max_step_halvings) break;
       it.step /= 2;
     }
     current = trial;
+    current_roots = true_roots;
     added += it.step * update.gains;
     it.gains = added;
     std::tie(it.position_gain, it.velocity_gain) = detail::joint_gains(current, joint);
@@ -372,7 +386,9 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   result.closed_loop_plant = best_plant;
   result.verdict = judge_closed_loop(best_roots, result.targets, judge);
 
-  if (result.joint_feedback) result.exact = detail::exact_design(plant, joint, result.targets, search, judge);
+  if (result.joint_feedback)
+    result.exact = detail::exact_design(plant, joint, result.targets,
+                                        detail::seeded_options(search, spec.seed_searches, {}, &best_roots), judge, searches);
   if (spec.method == DesignMethod::exact) {
     FLEXARM_CHECK(result.joint_feedback, "design/method",
                   "the exact method is for one joint torque fed back its own joint's angle and rate");

@@ -59,6 +59,12 @@ struct BasicDesignSpec {
   /// Above this condition number of C the output gains K C^-1 are refused: the measurements do
   /// not observe the modelled modes independently.
   Scalar max_output_condition = Scalar(1e12);
+  /// Each root search of the loop starts Muller from the previous certified roots (the last
+  /// accepted iterate's, all of them; the open loop's in the first iteration) and from the poles
+  /// the model update predicts (RootSearchOptions::seeds). The roots and their certificates are
+  /// those of a search from scratch (to rounding); only the cost changes. false: every search
+  /// from scratch (for comparison; not in the JSON spec).
+  bool seed_searches = true;
 };
 
 using DesignSpec = BasicDesignSpec<double>;

@@ -21,6 +21,33 @@
 #include "flexarm/roots/search.hpp"
 
 namespace flexarm {
+
+/// One certified root search a design ran: which iteration it belongs to (0: the open loop; a
+/// step-control trial counts with its iteration; the exact one-joint design's check counts as
+/// iteration -1), its cost in characteristic evaluations (RootSet::evaluations), whether it was
+/// seeded, and its certificate.
+struct DesignSearchRecord {
+  int iteration = 0;
+  int evaluations = 0;
+  bool seeded = false;
+  bool certified = false;
+};
+
+/// The root searches of one design() call, in the order they ran (design()'s optional last
+/// argument; the static route with fewer sensors than states adds only its iteration 0). For
+/// measuring what seeding saves (tests/design/seeding.test.cpp, flexarm_bench).
+struct DesignSearchLog {
+  std::vector<DesignSearchRecord> searches;
+  long evaluations() const {
+    long n = 0;
+    for (const auto& r : searches) n += r.evaluations;
+    return n;
+  }
+  bool all_certified() const {
+    return std::all_of(searches.begin(), searches.end(), [](const DesignSearchRecord& r) { return r.certified; });
+  }
+};
+
 namespace detail {
 
 /// Whether every complex value of the list has its conjugate in it (as often as itself).
@@ -270,6 +297,29 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> real_gain(const ComplexMat
   if (imaginary > Scalar(1e-8) * std::max(size, Scalar(1)))
     warnings.push_back(subject + " an imaginary part of " + std::to_string(static_cast<double>(imaginary)) + " (dropped)");
   return k.real();
+}
+
+/// The search options of a design's root search seeded (RootSearchOptions::seeds) from `first`,
+/// then every root of the previous certified set `previous` (a neighbouring closed loop: the
+/// last accepted iterate's); the options unchanged when seeding is off. Seeds change the cost,
+/// never the roots or whether they are certified.
+template <class Scalar>
+RootSearchOptions<Scalar> seeded_options(const RootSearchOptions<Scalar>& search, bool seed,
+                                         const std::vector<Complex<Scalar>>& first, const RootSet<Scalar>* previous) {
+  RootSearchOptions<Scalar> out = search;
+  if (!seed) return out;
+  out.seeds.insert(out.seeds.end(), first.begin(), first.end());
+  if (previous)
+    for (const auto& r : previous->roots) out.seeds.push_back(r.value);
+  return out;
+}
+
+/// find_eigenvalues with the search entered in `log` (if given).
+template <class Scalar, class System>
+RootSet<Scalar> logged_search(const System& system, const RootSearchOptions<Scalar>& options, int iteration, DesignSearchLog* log) {
+  auto roots = find_eigenvalues(system, options);
+  if (log) log->searches.push_back({iteration, roots.evaluations, !options.seeds.empty(), roots.certified});
+  return roots;
 }
 
 /// max over targets of |pole - target| (absolute and relative to |target|).

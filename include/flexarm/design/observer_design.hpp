@@ -140,10 +140,13 @@ struct ObserverOutcome {
 template <class Scalar>
 ObserverOutcome<Scalar> observer_iterations(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec,
                                             const std::vector<Complex<Scalar>>& all_targets, const RootSearchOptions<Scalar>& search,
-                                            RootSet<Scalar> open_roots, DesignResult<Scalar>& result) {
+                                            RootSet<Scalar> open_roots, DesignResult<Scalar>& result,
+                                            DesignSearchLog* log = nullptr) {
   using C = Complex<Scalar>;
   using Gains = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   ObserverOutcome<Scalar> out{0, std::move(open_roots), plant, std::nullopt};
+  // the certified roots of the last accepted closed loop (first: the open loop's): the seeds
+  RootSet<Scalar> previous_roots = out.best_roots;
   const auto tag = [](int iteration) { return "iteration " + std::to_string(iteration) + ": "; };
   std::vector<C> modelled = result.iterations[0].true_poles;
   sort_roots(modelled);
@@ -189,7 +192,9 @@ ObserverOutcome<Scalar> observer_iterations(const BasicPlant<Scalar>& plant, con
                                     std::vector<C>(asked.begin() + static_cast<long>(n), asked.end()));
       if (!update.ok) break;
       trial = plant.with_compensator(update.compensator);
-      roots = find_eigenvalues(trial, search);
+      // seeds: the model's closed-loop poles (the requests; in the first iteration the
+      // compensator's states are new roots, near them) and all the previous roots
+      roots = logged_search(trial, seeded_options(search, spec.seed_searches, update.placed_poles, &previous_roots), iteration, log);
       tracked = track(roots.roots, all_targets);
       std::tie(it.error, it.relative_error) = target_error(tracked, all_targets);
       // the first iteration asks for the targets themselves: nothing to halve
@@ -207,6 +212,7 @@ ObserverOutcome<Scalar> observer_iterations(const BasicPlant<Scalar>& plant, con
     it.requested_poles = asked;
     it.true_poles = tracked;
     result.iterations.push_back(it);
+    previous_roots = roots;
     if (tracked.size() != all_targets.size()) {
       result.status = Status::failed;
       result.message = tag(iteration) + "the root search lost the placed poles: " + roots.message;
