@@ -181,7 +181,9 @@ void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSp
 ///     gains K (C^+ = C^-1 when there are as many measurements as states) — real for a real chain;
 ///  4. add it to the loop, recompute the true poles of the exact closed loop, track them to the
 ///     targets; where the full increment makes the error grow, halve it (up to
-///     max_step_halvings times) and keep the first that does not;
+///     max_step_halvings times) and keep the first that does not; each of these searches starts
+///     from the model's placed poles and all the previous iterate's certified roots
+///     (DesignSpec::seed_searches; the cost changes, not the roots or their certificate);
 ///  5. stop when every true pole is within `tolerance` of its target, relative to |target|
 ///     (converged); when the error has grown for three iterations in a row or the modal model no
 ///     longer fits G(s) (fit residual above max_fit_residual: diverged); when the error has not
