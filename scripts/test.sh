@@ -72,6 +72,58 @@ generator() {
 # it would run one file at a time) and the consumer test's build
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$jobs}
 
+# The sanitizer and fuzz builds start now, in the background at the lowest priority (nice 19):
+# they take the cores whenever the stages in front leave one idle (the release build's last
+# long translation units and links, the single-threaded parts of the Python stage, ctest's
+# tail) and give them back at once otherwise, so the stages in front run at nearly full speed.
+# The builds are the same as in the foreground; their stages below wait for them, print the
+# tail of their logs, and stop the command with the whole log when one failed.
+build_sanitize() {
+  # -O1 -g1: ASan's usual level (every access still checked; line tables for the reports) at a
+  # third of the compile time of -O2 -g. Only what ctest runs: the tests and the CLI they call.
+  # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
+  cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined &&
+    cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design
+}
+build_fuzz() {
+  # header-only (FLEXARM_BUILD_LIBRARY=OFF): the fuzzer reaches the parser and the analysis, whose
+  # templates its own files instantiate; libflexarm would add the design loop and the placement
+  CXX=clang++ cmake -G "$(generator build/fuzz)" -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF -DFLEXARM_BUILD_LIBRARY=OFF \
+    -DFLEXARM_SANITIZE=address,undefined,fuzzer-no-link &&
+    cmake --build build/fuzz -j "$jobs" --target fuzz_spec
+}
+# One after the other (two builds at once would hold four compilers in memory). The exit code
+# says which failed: 1 the sanitizer build, 2 the fuzz build.
+background_pid=""
+if wants sanitize || wants fuzz; then
+  # its own process group (set -m), so that a failure in front stops the whole build with it
+  set -m
+  (
+    renice -n 19 -p "$BASHPID" >/dev/null
+    if wants sanitize; then build_sanitize >build/sanitize-build.log 2>&1 || exit 1; fi
+    if wants fuzz; then build_fuzz >build/fuzz-build.log 2>&1 || exit 2; fi
+  ) &
+  background_pid=$!
+  set +m
+  trap '[ -z "$background_status" ] && kill -- "-$background_pid" 2>/dev/null; true' EXIT
+fi
+background_status=""
+# background_done CODE LOG: waits (once) for the background builds; stops the command with LOG
+# when the build that exits with CODE failed, or when the background job died otherwise
+background_done() {
+  if [ -z "$background_status" ]; then
+    background_status=0
+    wait "$background_pid" || background_status=$?
+  fi
+  if [ "$background_status" = "$1" ] || { [ "$background_status" != 0 ] && [ "$background_status" != 1 ] && [ "$background_status" != 2 ]; }; then
+    cat "$2"; echo "test: the background build failed with status $background_status (log above: $2)" >&2; exit 1
+  fi
+  tail -n 1 "$2"
+}
+
 stage "C++: build (Release, -Werror)"
 cmake -G "$(generator build/release)" -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXARM_WERROR=ON >/dev/null
 cmake --build build/release -j "$jobs"
@@ -98,26 +150,15 @@ if wants python; then
 fi
 
 if wants sanitize; then
-  stage "C++: tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-  # -O1 -g1: ASan's usual level (every access still checked; line tables for the reports) at a
-  # third of the compile time of -O2 -g. Only what ctest runs: the tests and the CLI they call.
-  # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
-  cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined >/dev/null
-  cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design
+  stage "C++: tests under AddressSanitizer + UndefinedBehaviorSanitizer (build started in the background)"
+  background_done 1 build/sanitize-build.log
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -E "consumer:"
 fi
 
 if wants fuzz; then
-  stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s)"
-  CXX=clang++ cmake -G "$(generator build/fuzz)" -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DFLEXARM_BUILD_FUZZERS=ON -DFLEXARM_BUILD_TESTS=OFF -DFLEXARM_BUILD_APPS=OFF -DFLEXARM_BUILD_LIBRARY=OFF \
-    -DFLEXARM_SANITIZE=address,undefined,fuzzer-no-link >/dev/null
-  # header-only (FLEXARM_BUILD_LIBRARY=OFF): the fuzzer reaches the parser and the analysis, whose
-  # templates its own files instantiate; libflexarm would add the design loop and the placement
-  cmake --build build/fuzz -j "$jobs" --target fuzz_spec
+  stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s; build started in the background)"
+  background_done 2 build/fuzz-build.log
   corpus=build/fuzz/corpus
   rm -rf "$corpus" && mkdir -p "$corpus"
   cp examples/specs/*.json tests/data/bad/* "$corpus"/ 2>/dev/null || true

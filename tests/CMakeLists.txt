@@ -43,6 +43,13 @@ set_source_files_properties(${flexarm_alone} PROPERTIES SKIP_UNITY_BUILD_INCLUSI
 # build (at -O0 every access is checked, none is optimised away). A source's options come last on
 # the command line, so this -O0 wins over the build type's level.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES COMPILE_OPTIONS -O0)
+# design/long_double.test.cpp instantiates the whole design loop (modal fit, SVD, placement) for
+# long double, which libflexarm does not compile: 221 s of CPU at -O2 and 343 s under the
+# sanitizers at -O1, for two tests that run in 0.02 s. At -O0 it compiles in a fraction of
+# that and still runs in well under a second. No precompiled header for it: the header is built
+# at the target's level, and GCC rejects a PCH whose optimisation level differs (-Winvalid-pch).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/design/long_double.test.cpp PROPERTIES
+  COMPILE_OPTIONS -O0 SKIP_PRECOMPILE_HEADERS ON)
 if(FLEXARM_TEST_UNITY)
   set(flexarm_design_group)
   foreach(file design/design_loop control/pole_placement modal/modal_model design/observer chain/fe_comparison)

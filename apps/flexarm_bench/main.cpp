@@ -215,7 +215,16 @@ int main(int argc, char** argv) {
   const auto elements = static_cast<double>(fig41.size());
   const std::vector<complex> points = sample_points(5.0, 1500.0, 64);
   std::size_t next = 0;
+  // the value alone, as the root search evaluates it (characteristic_value); with the sums of
+  // the terms' magnitudes for the residual (characteristic, once per accepted root) below
   const double stable_ns = 1e9 * median_seconds(settings, [&] {
+    complex s = points[next];
+    next = (next + 1) % points.size();
+    launder(s);
+    const auto v = characteristic_value(fig41, s);
+    do_not_optimize(v);
+  });
+  const double with_residual_ns = 1e9 * median_seconds(settings, [&] {
     complex s = points[next];
     next = (next + 1) % points.size();
     launder(s);
@@ -235,10 +244,11 @@ int main(int argc, char** argv) {
     complex s = small_points[next];
     next = (next + 1) % small_points.size();
     launder(s);
-    const auto v = characteristic(fig41, s);
+    const auto v = characteristic_value(fig41, s);
     do_not_optimize(v);
   });
   add("characteristic_fig41", stable_ns, "ns");
+  add("characteristic_fig41_with_residual", with_residual_ns, "ns");
   add("characteristic_fig41_per_element", stable_ns / elements, "ns/element");
   add("characteristic_fig41_series_branch", small_ns, "ns");
   add("plain_determinant_fig41", plain_ns, "ns");
@@ -294,7 +304,7 @@ int main(int argc, char** argv) {
         chain,
         [&](const complex& s) {
           evaluated.push_back(s);
-          return characteristic(chain, s).value;
+          return characteristic_value(chain, s);
         },
         options);
     int on_contour = 0, series = 0;
@@ -309,7 +319,7 @@ int main(int argc, char** argv) {
     }
     const double evaluating_us = 1e6 * median_seconds(search_settings, [&] {
       for (const complex& s : evaluated) {
-        const auto v = characteristic(chain, s);
+        const auto v = characteristic_value(chain, s);
         do_not_optimize(v);
       }
     });
@@ -515,7 +525,7 @@ int main(int argc, char** argv) {
         do_not_optimize(v);
       });
       const double compound_us = 1e6 * median_seconds(settings, [&] {
-        const auto v = characteristic(closed.chain(), s0);
+        const auto v = characteristic_value(closed.chain(), s0);
         do_not_optimize(v);
       });
       add("characteristic_bordered_two_link", bordered_us, "us");
@@ -542,6 +552,22 @@ int main(int argc, char** argv) {
     time_design("design_static_three_sensors", "two_link_three_sensors.json", result);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "flexarm_bench: design_static_three_sensors skipped: %s\n", e.what());
+  }
+
+  // ---- arms that look like real ones (issue 12, item 5): the three-joint space manipulator in SI
+  // units (three motors and their rates: the exact pole conditions, m p = 9 >= n = 4) and the
+  // two-link arm with root strain gauges (the observer route through rank-2 outputs)
+  try {
+    DesignResult<double> result;
+    time_design("design_three_joint_space_arm", "three_joint_space_arm.json", result);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexarm_bench: design_three_joint_space_arm skipped: %s\n", e.what());
+  }
+  try {
+    DesignResult<double> result;
+    time_design("design_two_link_strain_gauges", "two_link_strain_gauges.json", result);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexarm_bench: design_two_link_strain_gauges skipped: %s\n", e.what());
   }
 
   // ---- pole placement (issue 11): 40 modal states (20 cantilever pairs moved to damping 0.1)

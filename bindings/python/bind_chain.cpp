@@ -130,7 +130,8 @@ Chain
       .def_readonly("value", &CharacteristicValue<double>::value,
                     "D(s) = det P_h(s) * prod_joints k_eff(s) as a ScaledComplex: zero exactly at the eigenvalues")
       .def_readonly("relative", &CharacteristicValue<double>::relative,
-                    "|D(s)| / |largest propagated minor|, in [0, 1] (dimensionless); 0 at a root")
+                    "|D(s)| / (sum of the magnitudes of D's terms as evaluated), in [0, 1]: a running error bound, "
+                    "the same in any units (docs/residual.md); a few eps at a root")
       .def("__repr__", [](const CharacteristicValue<double>& v) {
         return "CharacteristicValue(value=" + py::repr(py::cast(v.value)).cast<std::string>() +
                ", relative=" + repr_double(v.relative) + ")";
@@ -151,7 +152,7 @@ Returns
 -------
 CharacteristicValue
     ``value`` (a ScaledComplex; its dimension depends on the chain) and ``relative``
-    (dimensionless distance from a root, 0 at an eigenvalue).
+    (|D| over the sum of its terms' magnitudes: a few eps at an eigenvalue, in any units).
 )doc");
   m.def("chain_transfer_matrix", &chain_transfer_matrix<double>, arg("chain"), arg("s"), R"doc(
 P(s) = T_n(s) ... T_1(s), the plain product: ``x_right = P(s) @ x_left``.

@@ -33,11 +33,11 @@ TEST_CASE("the design in other units: same iterations, poles and gains scaled", 
     // the tolerance is relative, so the stopping rule sees the same numbers
     CHECK(a.iterations.size() == b.iterations.size());
     for (std::size_t i = 0; i < a.iterations.size() && i < b.iterations.size(); ++i)
-      // each iterate is the same computation in other units, but not yet the same numbers: the
-      // root search's residual is not dimensionless (issue 13, item 4; the [!shouldfail] case of
-      // characteristic.test.cpp), so its stopping point moves with the units. Measured: up to
-      // 2.6e-7 relative in an intermediate iterate; bounded here by the loop's own tolerance
-      // (1e-6), which is what makes the iteration counts equal
+      // each iterate is the same computation in other units, but not the same numbers. Measured:
+      // up to 2.6e-7 relative in an intermediate iterate. The root residual is not the cause (it
+      // is unit-independent since issue 13 item 4, docs/residual.md, and the search does not
+      // stop on it); where the difference enters is not analysed. Bounded here by the loop's own
+      // tolerance (1e-6), which is what makes the iteration counts equal
       CHECK(std::abs(b.iterations[i].true_poles.back() / f - a.iterations[i].true_poles.back()) <=
             spec.tolerance * std::abs(a.iterations[i].true_poles.back()));
     // the final gains: both runs stop within 1e-6 of the same (scaled) targets

@@ -83,9 +83,9 @@ def test_eigenvalues_are_certified_and_conjugate() -> None:
     assert roots.counted_in_disc == roots.found_in_disc == len(roots) >= 8
     values = roots.values()
     np.testing.assert_array_equal(np.sort_complex(values), np.sort_complex(values.conj()))
-    # |D| relative to its largest minor: at a rounded root its floor is ~0.4 b^2 eps, b^2 the
-    # beams' |s| L^2 sqrt(mu / EI) (tests/chain/characteristic.test.cpp); the C++ bound
-    # 16 b^2 eps with b^2 <= |s| here (L = 0.5) is what a correct root must meet
+    # |D| over the sum of the magnitudes of its terms (docs/residual.md): a few eps at a rounded
+    # root; the C++ tests bound it by 4 b eps (tests/chain/characteristic.test.cpp), b <= |s| here
+    # (L = 0.5), so 16 |s| eps is a loose bound that any correct root meets
     eps = np.finfo(float).eps
     for r in roots.roots:
         assert r.residual <= 16 * max(abs(r.value), 1.0) * eps, (r.value, r.residual)

@@ -276,7 +276,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
     return result;
   }
   if (partial_static) {
-    detail::finish_static_output_design(plant, spec, search, judge, result, on_iteration);
+    detail::finish_static_output_design(plant, spec, search, judge, result, on_iteration, searches);
     detail::conclude(spec, result);
     return result;
   }

@@ -34,7 +34,8 @@ struct DesignSearchRecord {
 };
 
 /// The root searches of one design() call, in the order they ran (design()'s optional last
-/// argument; the static route with fewer sensors than states adds only its iteration 0). For
+/// argument; the static route with fewer sensors than states has two: the open loop and the
+/// closed loop with the solved gains). For
 /// measuring what seeding saves (tests/design/seeding.test.cpp, flexarm_bench).
 struct DesignSearchLog {
   std::vector<DesignSearchRecord> searches;

@@ -314,7 +314,8 @@ void check_static_output(const BasicPlant<Scalar>& plant, const BasicDesignSpec<
 template <class Scalar>
 void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDesignSpec<Scalar>& spec, const RootSearchOptions<Scalar>& search,
                                  const VerdictOptions<Scalar>& judge, DesignResult<Scalar>& result,
-                                 const std::function<void(const DesignIteration<Scalar>&)>& on_iteration) {
+                                 const std::function<void(const DesignIteration<Scalar>&)>& on_iteration,
+                                 DesignSearchLog* log = nullptr) {
   const int m = plant.inputs(), p = plant.outputs(), n = spec.model_order;
   const auto units = target_units(result.targets);
   // the sets to try: all targets when the gains are enough (m p >= n), then the dominant
@@ -367,7 +368,7 @@ void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDes
     seeded.seeds.push_back(-std::conj(units[u].representative));
   }
   for (const auto& r : result.iterations[0].true_poles) seeded.seeds.push_back(r);
-  const auto roots = find_eigenvalues(closed, seeded);
+  const auto roots = logged_search(closed, seeded, 1, log);
   it.gains = solution.gains;
   std::tie(it.position_gain, it.velocity_gain) = joint_gains(closed, result.joint);
   it.true_poles = track(roots.roots, result.targets);

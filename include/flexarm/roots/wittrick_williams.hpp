@@ -753,7 +753,7 @@ class NaturalFrequencySearch {
     for (const auto& v : cache_)
       if (v.first == omega) return v.second;
     ++out_.characteristic_evaluations;
-    const auto d = characteristic(chain_, Complex<Scalar>(Scalar(0), omega)).value;
+    const auto d = characteristic_value(chain_, Complex<Scalar>(Scalar(0), omega));
     const Scalar f = d.mantissa.real() * exp(d.log_scale - growth_ * sqrt(omega));
     cache_[next_cache_] = {omega, f};
     next_cache_ = (next_cache_ + 1) % cache_.size();
