@@ -44,12 +44,10 @@ set_source_files_properties(${flexarm_alone} PROPERTIES SKIP_UNITY_BUILD_INCLUSI
 # the command line, so this -O0 wins over the build type's level.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 # design/long_double.test.cpp instantiates the whole design loop (modal fit, SVD, placement) for
-# long double, which libflexarm does not compile: 221 s of CPU at -O2 and 343 s under the
-# sanitizers at -O1, for two tests that run in 0.02 s. At -O0 it compiles in a fraction of
-# that and still runs in well under a second. No precompiled header for it: the header is built
-# at the target's level, and GCC rejects a PCH whose optimisation level differs (-Winvalid-pch).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/design/long_double.test.cpp PROPERTIES
-  COMPILE_OPTIONS -O0 SKIP_PRECOMPILE_HEADERS ON)
+# long double, which libflexarm does not compile: the longest test file by far (221 s of CPU
+# with the PCH at -O3 in release). It keeps the target's level and the PCH: without the PCH, at
+# -O0, it took 392 s in a clean Ninja build (and 324 s against 405 s at -O3 standalone, both
+# without the PCH), so the instantiation of the templates, not the optimiser, is its cost.
 if(FLEXARM_TEST_UNITY)
   set(flexarm_design_group)
   foreach(file design/design_loop control/pole_placement modal/modal_model design/observer chain/fe_comparison)

@@ -88,7 +88,7 @@ Parameters
 A : array_like
     n x n system matrix, real or complex (1/time).
 B : array_like
-    n x m input matrix, 1 <= m <= n.
+    n x m input matrix, m >= 1; dependent columns (rank r < m, any m) are placed through their r independent combinations.
 poles : sequence of complex
     The n desired closed-loop poles (1/time).
 options : PolePlacementOptions, optional

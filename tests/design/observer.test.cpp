@@ -123,6 +123,100 @@ TEST_CASE("two links with a root strain gauge on each: the compensator meets the
     CHECK(svd.singularValues()(1) <= 1e-5 * (1.0 + h.gain.norm() * g.norm()));
   }
   CHECK(placed == 8);  // 4 targets and 4 observer poles, conjugates included
+
+  // Independently of the exact model, the FE closed loop with the same compensator. A gauge at a
+  // link's root, next to a massless joint, reads the moment the joint transmits, so in the FE
+  // model it is k theta + c theta' + d u (k, c the joint's spring and damper, u its motor, d the
+  // feedthrough's sign): no curvature needs to be differentiated. The FE model fixes each joint
+  // vector r only up to sign (tests/support/fe_model.hpp), so the discrete choices (the elbow's
+  // orientation against the shoulder's, each gauge's two signs) are those that match the exact
+  // G at s = 0.5i; their values are the FE model's own, and G_fe must then agree with G to 1e-6
+  // relative (16 elements per beam: the O(h^4) error at 0.5 rad/s is far below that). The FE
+  // closed loop must have a root within 1e-5 relative of each of the 8 placed poles (the design's
+  // 1e-6 and the FE error) and none in the right half plane among the roots below 20 rad/s (the
+  // verdict's check of the unmodelled modes, seen by the FE model).
+  using RealMatrix = Eigen::MatrixXd;
+  const int epb = 16;
+  const auto& chain = spec.plant.chain();
+  const auto fe = flexarm_test::assemble_fe(chain, epb);
+  const Eigen::Index n = fe.M.rows();
+  const std::size_t joint_of[2] = {0, 2};
+  double stiffness[2], damping[2];
+  Eigen::VectorXd r[2];
+  for (int j = 0; j < 2; ++j) {
+    const auto& joint = std::get<RotaryJoint>(chain.element(joint_of[j]));
+    stiffness[j] = joint.stiffness + joint.position_gain;
+    damping[j] = joint.damping + joint.velocity_gain;
+    r[j] = flexarm_test::fe_joint_vector(chain, joint_of[j], epb);
+  }
+  // y = Cq q + Cv q' + D u for angles (shoulder, elbow) then gauges (links 1, 2); u enters as R u
+  const auto fe_ports = [&](double elbow_sign, const double gauge_sign[2], const double feed_sign[2], RealMatrix& cq,
+                            RealMatrix& cv, RealMatrix& dm, RealMatrix& rm) {
+    const Eigen::VectorXd oriented[2] = {r[0], elbow_sign * r[1]};
+    cq = RealMatrix::Zero(4, n);
+    cv = RealMatrix::Zero(4, n);
+    dm = RealMatrix::Zero(4, 2);
+    rm = RealMatrix(n, 2);
+    for (int j = 0; j < 2; ++j) {
+      rm.col(j) = oriented[j];
+      cq.row(j) = oriented[j].transpose();
+      cq.row(2 + j) = gauge_sign[j] * stiffness[j] * oriented[j].transpose();
+      cv.row(2 + j) = gauge_sign[j] * damping[j] * oriented[j].transpose();
+      dm(2 + j, j) = feed_sign[j];
+    }
+  };
+  const complex s0(0.0, 0.5);
+  const ComplexMatrix<double> g0 = transfer_function(spec.plant, s0);
+  const ComplexMatrix<double> dynamic = (s0 * s0 * fe.M + s0 * fe.C + fe.K).cast<complex>();
+  const auto fe_g = [&](const RealMatrix& cq, const RealMatrix& cv, const RealMatrix& dm, const RealMatrix& rm) {
+    const ComplexMatrix<double> x = dynamic.partialPivLu().solve(rm.cast<complex>());
+    return ComplexMatrix<double>((cq.cast<complex>() + s0 * cv.cast<complex>()) * x + dm.cast<complex>());
+  };
+  double best_mismatch = std::numeric_limits<double>::infinity();
+  RealMatrix cq, cv, dm, rm;
+  for (const double elbow : {1.0, -1.0})
+    for (const double g1 : {1.0, -1.0})
+      for (const double g2 : {1.0, -1.0})
+        for (const double d1 : {1.0, -1.0})
+          for (const double d2 : {1.0, -1.0}) {
+            const double gs[2] = {g1, g2}, ds[2] = {d1, d2};
+            RealMatrix tq, tv, td, tr;
+            fe_ports(elbow, gs, ds, tq, tv, td, tr);
+            const double mismatch = (fe_g(tq, tv, td, tr) - g0).norm() / g0.norm();
+            if (mismatch < best_mismatch) {
+              best_mismatch = mismatch;
+              cq = tq;
+              cv = tv;
+              dm = td;
+              rm = tr;
+            }
+          }
+  INFO("FE transfer function against the exact G at 0.5i: " << best_mismatch << " relative");
+  REQUIRE(best_mismatch <= 1e-6);
+  // [q, q', x_c]: M q'' = -K q - C q' + R u, u = -C_c x_c, x_c' = A_c x_c + B_c (Cq q + Cv q' + D u)
+  const auto& cc = *result.compensator;
+  const Eigen::Index q = cc.A.rows();
+  RealMatrix a = RealMatrix::Zero(2 * n + q, 2 * n + q), b = RealMatrix::Identity(2 * n + q, 2 * n + q);
+  a.block(0, n, n, n).setIdentity();
+  a.block(n, 0, n, n) = -fe.K;
+  a.block(n, n, n, n) = -fe.C;
+  a.block(n, 2 * n, n, q) = -rm * cc.C;
+  a.block(2 * n, 0, q, n) = cc.B * cq;
+  a.block(2 * n, n, q, n) = cc.B * cv;
+  a.block(2 * n, 2 * n, q, q) = cc.A - cc.B * dm * cc.C;
+  b.block(n, n, n, n) = fe.M;
+  const auto fe_roots = flexarm_test::fe_detail::finite_eigenvalues<double>(a, b);
+  std::vector<complex> all_targets = result.targets;
+  all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
+  for (const auto& t : all_targets) {
+    INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
+    CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
+  }
+  for (const auto& z : fe_roots)
+    if (std::abs(z) < 20.0) {
+      INFO("FE root " << z);
+      CHECK(z.real() < 0.0);
+    }
 }
 
 TEST_CASE("an observer's spillover into an undamped mode is reported, and the FE model sees it too", "[design][observer][fe]") {

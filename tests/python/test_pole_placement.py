@@ -149,12 +149,27 @@ def test_non_numeric_or_non_matrix_arrays_raise_type_error(a: object, b: object)
     [
         (np.ones((3, 2)), np.ones((3, 1)), [-1, -2, -3], "A, B"),  # A not square
         (np.eye(3), np.ones((4, 1)), [-1, -2, -3], "A, B"),  # B with the wrong number of rows
-        (np.eye(3), np.ones((3, 4)), [-1, -2, -3], "B"),  # more inputs than states
         (np.eye(3), np.ones((3, 0)), [-1, -2, -3], "B"),  # no input at all
         (np.eye(3), np.ones((3, 1)), [-1, -2, -3, -4], "poles"),  # one pole too many
     ],
-    ids=["A-not-square", "B-rows", "B-too-wide", "B-empty", "poles-count"],
+    ids=["A-not-square", "B-rows", "B-empty", "poles-count"],
 )
 def test_wrongly_shaped_arrays_raise_value_error_naming_the_field(a: np.ndarray, b: np.ndarray, poles: list, field: str) -> None:
     with pytest.raises(ValueError, match=rf"^{field}: "):
         fa.place_poles(a, b, poles)
+
+
+def test_more_inputs_than_states_are_placed_through_their_independent_combinations() -> None:
+    """Four inputs on three states (B of rank 2) are not an error: the placement uses the two
+    independent combinations of B's columns. numpy's eigenvalues of A - B K are the requested
+    poles to 1e-10 relative (a well-conditioned 3-state loop: rounding of |A - B K| ~ 1e2 eps)."""
+    rng = np.random.default_rng(3)
+    a = rng.standard_normal((3, 3))
+    b0 = rng.standard_normal((3, 2))
+    b = np.hstack([b0, b0 @ rng.standard_normal((2, 2))])
+    poles = [-1.0, -2.0, -3.0]
+    placed = fa.place_poles(a, b, poles)
+    assert placed.status == fa.Status.converged, placed.warning
+    assert "2 independent combinations of the 4 inputs" in placed.method
+    achieved = np.sort_complex(np.linalg.eigvals(a - b @ placed.K))
+    np.testing.assert_allclose(achieved, np.sort_complex(np.array(poles, dtype=complex)), rtol=1e-10, atol=0)
