@@ -90,27 +90,34 @@ TEST_CASE("an observer on the tip deflection (non-collocated) meets its specific
   }
 }
 
-TEST_CASE("two links with a root strain gauge on each: the compensator meets the specification through rank-2 outputs",
-          "[design][observer]") {
+TEST_CASE("two links with a root strain gauge on each: the poles placed through rank-2 outputs, the spillover reported",
+          "[design][observer][fe]") {
   // examples/specs/two_link_strain_gauges.json: two motors, both angles and both root bending
   // moments, no rates. The four sensors read only the two modelled modes' displacements, so the
   // real modal C (4 x 4) has rank 2 and the observer is placed through two independent output
-  // combinations (place_poles on C^T of rank 2). Every certified root in the checked disc must be
-  // stable and the targets met (the verdict), and, through a second code path, the return
-  // difference det(I + H(s) G(s)) (H the compensator's 2 x 4 transfer function, G the exact
-  // plant's 4 x 2) must be singular at every placed pole: its smallest singular value below
-  // 1e-5 of 1 + |H| |G|, the bound of the tip-deflection case above (poles to the design's 1e-6).
+  // combinations (place_poles on C^T of rank 2). The loop converges: through a second code path,
+  // the return difference det(I + H(s) G(s)) (H the compensator's 2 x 4 transfer function, G the
+  // exact plant's 4 x 2) is singular at every placed pole, its smallest singular value below
+  // 1e-5 of 1 + |H| |G| (the bound of the tip-deflection case above: poles to the design's 1e-6).
+  // But the compensator destabilises the unmodelled modes near 13.7 and 24.3 rad/s (observer
+  // spillover on an undamped arm): the spec checks 16 roots, so the verdict sees them and the
+  // design does not meet its specification.
   const auto spec = shipped("two_link_strain_gauges");
   REQUIRE(spec.plant.outputs() == 4);
   REQUIRE(spec.plant.inputs() == 2);
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
-  CHECK(result.verdict.stable);
+  CHECK_FALSE(result.specification_met);
+  CHECK(result.verdict.targets_met);
+  CHECK_FALSE(result.verdict.stable);
   CHECK(result.higher_modes_certified);
   REQUIRE(result.compensator);
   CHECK(result.compensator->states() == 4);
+  std::vector<complex> unstable;
+  for (const auto& m : result.higher_modes)
+    if (m.eigenvalue.real() >= 0 && m.eigenvalue.imag() > 0) unstable.push_back(m.eigenvalue);
+  REQUIRE(unstable.size() == 2);
   int placed = 0;
   for (const auto& m : result.higher_modes) {
     if (!m.placed) continue;
@@ -133,8 +140,8 @@ TEST_CASE("two links with a root strain gauge on each: the compensator meets the
   // G at s = 0.5i; their values are the FE model's own, and G_fe must then agree with G to 1e-6
   // relative (16 elements per beam: the O(h^4) error at 0.5 rad/s is far below that). The FE
   // closed loop must have a root within 1e-5 relative of each of the 8 placed poles (the design's
-  // 1e-6 and the FE error) and none in the right half plane among the roots below 20 rad/s (the
-  // verdict's check of the unmodelled modes, seen by the FE model).
+  // 1e-6 and the FE error), and below 30 rad/s its unstable roots must be the exact loop's two,
+  // each within 1e-4 relative (the FE's O(h^4) error in omega at 24 rad/s is ~1e-5).
   using RealMatrix = Eigen::MatrixXd;
   const int epb = 16;
   const auto& chain = spec.plant.chain();
@@ -212,11 +219,14 @@ TEST_CASE("two links with a root strain gauge on each: the compensator meets the
     INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
     CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
   }
+  int fe_unstable = 0;
   for (const auto& z : fe_roots)
-    if (std::abs(z) < 20.0) {
-      INFO("FE root " << z);
-      CHECK(z.real() < 0.0);
+    if (std::abs(z) < 30.0 && z.real() >= 0 && z.imag() > 0) {
+      ++fe_unstable;
+      INFO("FE root " << z << ", nearest exact unstable root at " << nearest_distance(unstable, z));
+      CHECK(nearest_distance(unstable, z) <= 1e-4 * std::abs(z));
     }
+  CHECK(fe_unstable == 2);
 }
 
 TEST_CASE("an observer's spillover into an undamped mode is reported, and the FE model sees it too", "[design][observer][fe]") {
