@@ -13,6 +13,8 @@
 #   6. Debian's own /usr/bin/python3 first on the PATH (PEP 668, EXTERNALLY-MANAGED): setup.sh
 #      into a second venv (run in the background from the start: it is mostly downloads), the
 #      built wheel and the quick Python tests in it, and scripts/run_example.sh.
+# The builds of stages 4 and 5 start at once in the background at nice 19 (logs in
+# build/sanitize-build.log and build/fuzz-build.log); their stages wait for them.
 # FLEXARM_JOBS sets the build parallelism (default 2); FLEXARM_SKIP="python sanitize fuzz
 # debian-python" skips stages (for a quick local run; CI runs them all). ccache is used when it
 # is installed. Each stage line shows the wall time so far and the CPU time (user+sys) of the
