@@ -422,14 +422,18 @@ int main(int argc, char** argv) {
         "x");
     return spec;
   };
+  // a design line that reports a spec it cannot run and goes on with the others
+  const auto design_line = [&](const std::string& name, const std::string& file) {
+    try {
+      DesignResult<double> result;
+      time_design(name, file, result);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "flexarm_bench: %s skipped: %s\n", name.c_str(), e.what());
+    }
+  };
 
   // ---- Table 4-1 case 2 (flexible: 5 iterations)
-  try {
-    DesignResult<double> result;
-    time_design("design_case2", "case2_flexible.json", result);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexarm_bench: design_case2 skipped: %s\n", e.what());
-  }
+  design_line("design_case2", "case2_flexible.json");
 
   // ---- exact time responses (issue 14): the case-2 design's closed loop (joint gains folded
   // into the chain) with the joint angle, the joint rate, the tip deflection and the root
@@ -538,37 +542,17 @@ int main(int argc, char** argv) {
 
   // ---- fewer measurements than modes (issue 12): the shipped observer design on the joint angle
   // alone (model order 4), every root search on the compensator's bordered determinant
-  try {
-    DesignResult<double> result;
-    time_design("design_observer_joint_angle", "observer_joint_angle.json", result);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexarm_bench: design_observer_joint_angle skipped: %s\n", e.what());
-  }
+  design_line("design_observer_joint_angle", "observer_joint_angle.json");
 
   // ---- static output feedback from fewer sensors than states (issue 12, item 3b): the shipped
   // two-link design with three sensors for four states, the exact pole conditions solved by Newton
-  try {
-    DesignResult<double> result;
-    time_design("design_static_three_sensors", "two_link_three_sensors.json", result);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexarm_bench: design_static_three_sensors skipped: %s\n", e.what());
-  }
+  design_line("design_static_three_sensors", "two_link_three_sensors.json");
 
   // ---- arms that look like real ones (issue 12, item 5): the three-joint space manipulator in SI
   // units (three motors and their rates: the exact pole conditions, m p = 9 >= n = 4) and the
   // two-link arm with root strain gauges (the observer route through rank-2 outputs)
-  try {
-    DesignResult<double> result;
-    time_design("design_three_joint_space_arm", "three_joint_space_arm.json", result);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexarm_bench: design_three_joint_space_arm skipped: %s\n", e.what());
-  }
-  try {
-    DesignResult<double> result;
-    time_design("design_two_link_strain_gauges", "two_link_strain_gauges.json", result);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexarm_bench: design_two_link_strain_gauges skipped: %s\n", e.what());
-  }
+  design_line("design_three_joint_space_arm", "three_joint_space_arm.json");
+  design_line("design_two_link_strain_gauges", "two_link_strain_gauges.json");
 
   // ---- pole placement (issue 11): 40 modal states (20 cantilever pairs moved to damping 0.1)
   // with one input (closed form, certified without an eigen-solve) and two (KNV), the paper's

@@ -362,13 +362,13 @@ void finish_static_output_design(const BasicPlant<Scalar>& plant, const BasicDes
   // seeds: the placed targets (true roots now, to Newton's accuracy), their mirror images -lambda
   // (position feedback of a conservative arm keeps the spectrum symmetric about s = 0, so each
   // placed root has one) and the open-loop dominant roots; they change the cost, not the certificate
-  RootSearchOptions<Scalar> seeded = search;
+  std::vector<Complex<Scalar>> seeds;
   for (std::size_t u : placed) {
-    seeded.seeds.push_back(units[u].representative);
-    seeded.seeds.push_back(-std::conj(units[u].representative));
+    seeds.push_back(units[u].representative);
+    seeds.push_back(-std::conj(units[u].representative));
   }
-  for (const auto& r : result.iterations[0].true_poles) seeded.seeds.push_back(r);
-  const auto roots = logged_search(closed, seeded, 1, log);
+  seeds.insert(seeds.end(), result.iterations[0].true_poles.begin(), result.iterations[0].true_poles.end());
+  const auto roots = logged_search(closed, seeded_options<Scalar>(search, spec.seed_searches, seeds, nullptr), 1, log);
   it.gains = solution.gains;
   std::tie(it.position_gain, it.velocity_gain) = joint_gains(closed, result.joint);
   it.true_poles = track(roots.roots, result.targets);
