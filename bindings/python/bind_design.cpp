@@ -138,7 +138,8 @@ tolerance : float
 max_iterations : int
     Iteration limit (default 20).
 check_modes : int
-    Closed-loop eigenvalues examined after the loop (sec. 4.3.3; default 8).
+    Closed-loop eigenvalues examined beyond the placed poles (the targets and, with an
+    observer, its targets; sec. 4.3.3; default 8): see checked_root_count.
 light_damping : float
     Damping ratio below which a mode is flagged (dimensionless; default 0.02).
 fit : FitOptions
@@ -189,7 +190,10 @@ observer_targets : sequence of complex
       .def_readwrite("model_order", &DesignSpec::model_order, "states of the modal model")
       .def_readwrite("tolerance", &DesignSpec::tolerance, "|true - target| / |target| for convergence (dimensionless)")
       .def_readwrite("max_iterations", &DesignSpec::max_iterations, "iteration limit")
-      .def_readwrite("check_modes", &DesignSpec::check_modes, "closed-loop eigenvalues examined afterwards")
+      .def_readwrite("check_modes", &DesignSpec::check_modes, "closed-loop eigenvalues examined beyond the placed poles")
+      .def("checked_root_count", &checked_root_count<double>,
+           "the closed-loop roots the verdict examines: the targets and the observer's (conjugates included) and "
+           "check_modes more")
       .def_readwrite("light_damping", &DesignSpec::light_damping, "damping ratio flagged as light (dimensionless)")
       .def_readwrite("fit", &DesignSpec::fit, "FitOptions of the modal fit")
       .def_property(
@@ -339,7 +343,7 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_property_readonly(
           "method", [](const Result& r) { return std::string(to_string(r.method)); }, "the route that gave the gains")
       .def_readonly("exact", &Result::exact, "ExactDesign for one joint and two targets, else None")
-      .def_readonly("higher_modes", &Result::higher_modes, "list of ModeCheck: the first check_modes closed-loop eigenvalues")
+      .def_readonly("higher_modes", &Result::higher_modes, "list of ModeCheck: every closed-loop eigenvalue the verdict examined (checked_root_count of them)")
       .def_readonly("higher_modes_certified", &Result::higher_modes_certified,
                     "whether the closed-loop eigenvalue list is certified (RootSet.certified)")
       .def_readonly("higher_modes_found", &Result::higher_modes_found, "closed-loop roots found in the counting disc")
@@ -363,7 +367,8 @@ tracked dominant poles (Lambda, C, B by SVD fit); (3) pole placement on it, ``K 
 physical gain increments on the measured joint angle (kp) and rate (kv); (4) the new true
 poles from det P_h(s) = 0. Stops when every true pole is within the tolerance (converged),
 when the error grows three times in a row (diverged), or at max_iterations. Afterwards the
-first ``check_modes`` closed-loop eigenvalues are examined (sec. 4.3.3). Runs with the GIL
+lowest ``spec.checked_root_count()`` closed-loop eigenvalues (the placed poles and ``check_modes``
+more) are examined (sec. 4.3.3). Runs with the GIL
 released.
 
 Parameters

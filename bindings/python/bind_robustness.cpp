@@ -293,7 +293,8 @@ targets : sequence of complex
     The requested poles (1/time); a complex target stands for its conjugate too.
 options : VerdictOptions, optional
 count : int, optional
-    Roots searched (default 8, the design's check_modes).
+    Roots searched (default 8; a design's own verdict examines its spec's
+    ``checked_root_count()``: the targets and ``check_modes`` more).
 seeds : sequence of complex, optional
     Roots of a neighbouring chain (the previous point of a sweep): the search starts from them
     and is certified all the same, in fewer evaluations.

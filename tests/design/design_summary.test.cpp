@@ -242,8 +242,12 @@ TEST_CASE("design summary, case 2: closed-loop mode shapes meet the boundary con
     CHECK(std::abs(tip(kShear)) <= 1e-10 * largest_v);
     // against the FE model: its eigenvector at the same root (the null vector of
     // s^2 M + s C + K) has the same ratio joint angle / tip deflection, up to the FE forms' signs;
-    // FE eigenvectors converge like (beta h)^4 (below 1e-5 for these modes with h = 0.025: 1e-4)
+    // FE eigenvectors converge like (beta h)^4 (below 1e-5 for the modes up to 62 rad/s with
+    // h = 0.025: 1e-4). The checked list now reaches the mode at 200 rad/s (the two placed poles
+    // and check_modes more), where this mesh is off by 1e-2 (measured): the FE comparison stops
+    // below 100 rad/s, the exact checks above cover every shape.
     const std::complex<double> s = shape.eigenvalue;
+    if (std::abs(s) > 100) continue;
     const Eigen::MatrixXcd q = (s * s) * fe.M.cast<std::complex<double>>() + s * fe.C.cast<std::complex<double>>() +
                                fe.K.cast<std::complex<double>>();
     Eigen::JacobiSVD<Eigen::MatrixXcd> svd(q, Eigen::ComputeFullV);

@@ -100,9 +100,12 @@ TEST_CASE("two links with a root strain gauge on each: the poles placed through 
   // exact plant's 4 x 2) is singular at every placed pole, its smallest singular value below
   // 1e-5 of 1 + |H| |G| (the bound of the tip-deflection case above: poles to the design's 1e-6).
   // But the compensator destabilises the unmodelled modes near 13.7 and 24.3 rad/s (observer
-  // spillover on an undamped arm): the spec checks 16 roots, so the verdict sees them and the
-  // design does not meet its specification.
+  // spillover on an undamped arm). The spec keeps the default check_modes: the verdict examines
+  // the 8 placed poles and 8 roots beyond them (checked_root_count), so it sees them and the
+  // design does not meet its specification. (Before, the default examined max(8 + 2, 8) roots,
+  // two beyond the placed ones, and called this loop "met".)
   const auto spec = shipped("two_link_strain_gauges");
+  REQUIRE(spec.design->check_modes == DesignSpec{}.check_modes);
   REQUIRE(spec.plant.outputs() == 4);
   REQUIRE(spec.plant.inputs() == 2);
   const auto result = design(spec.plant, *spec.design);
@@ -118,6 +121,7 @@ TEST_CASE("two links with a root strain gauge on each: the poles placed through 
   for (const auto& m : result.higher_modes)
     if (m.eigenvalue.real() >= 0 && m.eigenvalue.imag() > 0) unstable.push_back(m.eigenvalue);
   REQUIRE(unstable.size() == 2);
+  CHECK(result.higher_modes.size() >= 8u + static_cast<std::size_t>(spec.design->check_modes));
   int placed = 0;
   for (const auto& m : result.higher_modes) {
     if (!m.placed) continue;

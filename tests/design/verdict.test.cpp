@@ -92,6 +92,29 @@ TEST_CASE("an unstable closed loop is never reported as meeting the specificatio
   CHECK(any_contains(result.verdict.failures, "is not stable"));
 }
 
+TEST_CASE("the verdict examines check_modes roots beyond the placed ones", "[design][verdict]") {
+  // Table 4-2, case 2: two placed poles. The verdict's list is the certified lowest
+  // 2 + check_modes closed-loop roots, so the first unmodelled modes above the targets (where
+  // spillover shows) are always judged, whatever check_modes is; the placed poles never take
+  // their places.
+  for (const int check_modes : {0, 3, 8}) {
+    DesignSpec spec;
+    spec.targets = {{-1.36, 1.36}};
+    spec.check_modes = check_modes;
+    const auto result = design(paper_plant(), spec);
+    INFO("check_modes " << check_modes << ": " << result.message);
+    REQUIRE(result.status == Status::converged);
+    CHECK(checked_root_count(spec) == 2 + check_modes);
+    CHECK(result.higher_modes_certified);
+    // a conjugate pair cut by the count is completed (RootSearchOptions::count)
+    CHECK(result.higher_modes.size() >= static_cast<std::size_t>(2 + check_modes));
+    CHECK(result.higher_modes.size() <= static_cast<std::size_t>(3 + check_modes));
+    int placed = 0;
+    for (const auto& m : result.higher_modes) placed += m.placed ? 1 : 0;
+    CHECK(placed == 2);
+  }
+}
+
 TEST_CASE("runaway gains: no stable design for the floppy arm at |s| = 4.2", "[design][verdict]") {
   // issue 11: targets -3 +- 3j on case 3's arm made kp run to -8.5e103 over 20 iterations. With
   // step control the loop now reaches the targets, and the verdict says why the closed loop is

@@ -1,5 +1,6 @@
-"""The type stubs (_core.pyi) match the extension (mypy's stubtest: names, signatures, defaults,
-types), and every public function and method has a numpy-style docstring."""
+"""The type stubs (_core.pyi) are the ones scripts/generate_stubs.py generates from the extension
+(pybind11-stubgen), they match it (mypy's stubtest: names, signatures, defaults, types), and every
+public function and method has a numpy-style docstring."""
 
 from __future__ import annotations
 
@@ -52,6 +53,20 @@ def test_stubtest_finds_no_difference_between_the_stubs_and_the_extension() -> N
     assert lines or done.returncode == 0, done.stderr
     errors = [l for l in lines if not pybind11_artifact(l)]
     assert errors == [], "\n".join(errors) + done.stderr
+
+
+def test_the_stubs_are_generated_from_the_extension() -> None:
+    # the committed _core.pyi is exactly what pybind11-stubgen makes of the installed module (with
+    # the script's four corrections): a binding changed without regenerating the stubs fails here
+    script = Path(__file__).resolve().parents[2] / "scripts" / "generate_stubs.py"
+    done = subprocess.run([sys.executable, str(script), "--check"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout[-4000:] + done.stderr
+
+
+def test_the_installed_stubs_are_the_committed_ones() -> None:
+    # stubtest reads the installed copy; it must be the one in the tree (pip install . puts it there)
+    committed = Path(__file__).resolve().parents[2] / "bindings" / "python" / "pyflexarm" / "_core.pyi"
+    assert resources.files("pyflexarm").joinpath("_core.pyi").read_text() == committed.read_text()
 
 
 def test_the_package_re_exports_the_core() -> None:

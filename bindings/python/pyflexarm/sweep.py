@@ -296,8 +296,9 @@ class Study:
         ``"check"``: a target is met within this relative distance (default 0.05; fixed gains
         meet the design's own tolerance only at the design point).
     count : int or None
-        Roots searched: default ``analysis.eigenvalues`` for analyze, ``max(model_order + 2,
-        check_modes)`` of the design section for check (as the design's own verdict).
+        Roots searched: default ``analysis.eigenvalues`` for analyze, the design section's
+        ``checked_root_count()`` (its targets and ``check_modes`` more) for check, as the
+        design's own verdict.
     origin : str
         Names the spec in messages.
     """
@@ -457,7 +458,7 @@ def _run_point(
                           counted=roots.counted_in_disc)
         elif study.kind == "check":
             d = spec.design
-            count = study.count if study.count is not None else max(d.model_order + 2, d.check_modes)
+            count = study.count if study.count is not None else d.checked_root_count()
             options = _core.VerdictOptions(study.target_tolerance, d.stability_margin, d.light_damping)
             check = _core.check_closed_loop(spec.chain, list(d.targets), options, count, list(seeds))
             roots = check.roots

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
 
@@ -169,7 +170,8 @@ struct ScaledProduct {
     using std::abs;
     mantissa *= z;
     const Scalar size = abs(mantissa.real()) + abs(mantissa.imag());
-    if (size > Scalar(1e100) || (size < Scalar(1e-100) && size > Scalar(0))) {
+    constexpr Scalar rescale = Tolerances<Scalar>::product_rescale();
+    if (size > rescale || (size < Scalar(1) / rescale && size > Scalar(0))) {
       int e = 0;
       using std::frexp;
       using std::ldexp;
@@ -284,7 +286,8 @@ bool paired_products(const std::vector<Complex<Scalar>>& a, const U& u, Complex<
   const auto renormalise = [&](Scalar& re, Scalar& im, int& e) {
     const Scalar size = abs(re) + abs(im);
     if (!(size >= low) || !(size <= std::numeric_limits<Scalar>::max())) return false;
-    if (size > Scalar(1e100) || size < Scalar(1e-100)) {
+    constexpr Scalar rescale = Tolerances<Scalar>::product_rescale();
+    if (size > rescale || size < Scalar(1) / rescale) {
       int shift = 0;
       if constexpr (std::is_same<Scalar, double>::value && std::numeric_limits<double>::is_iec559) {
         // frexp and ldexp from the exponent bits (size is normal here): size = f 2^shift with
@@ -334,7 +337,7 @@ Scalar pole_error_scale(const std::vector<Complex<Scalar>>& poles, const PolePla
   if (options.pole_scale > Scalar(0)) return options.pole_scale;
   Scalar largest = 0;
   for (const auto& p : poles) largest = std::max(largest, abs(p));
-  return largest > Scalar(0) ? Scalar(1e-3) * largest : Scalar(1);
+  return largest > Scalar(0) ? detail::Tolerances<Scalar>::pole_error_floor() * largest : Scalar(1);
 }
 
 /// Each requested pole's index in a one-to-one matching to `values`, chosen greedily by the
@@ -463,7 +466,7 @@ std::vector<int> conjugate_partners(const std::vector<Complex<Scalar>>& poles) {
     }
     for (int k = j + 1; k < n; ++k)
       if (partner[static_cast<std::size_t>(k)] < 0 &&
-          abs(poles[static_cast<std::size_t>(k)] - std::conj(pj)) <= Scalar(1e-12) * abs(pj)) {
+          abs(poles[static_cast<std::size_t>(k)] - std::conj(pj)) <= Tolerances<Scalar>::requested_conjugate() * abs(pj)) {
         partner[static_cast<std::size_t>(j)] = k;
         partner[static_cast<std::size_t>(k)] = j;
         break;
@@ -1418,14 +1421,14 @@ bool knv_conjugate_sweeps(const std::vector<EigenvectorSpace<Scalar>>& space, co
       Scalar det;
       if (k == j) {
         det = Scalar(1) + gu(j);
-        if (!(abs(det) > Scalar(1e-12))) continue;
+        if (!(abs(det) > Tolerances<Scalar>::update_breakdown())) continue;
         r0 = g.row(j).transpose() / det;
         r1.setZero();
       } else {
         // det X'/det X = det(I + E^T Y^{-1} Delta), E = [e_j, e_k]
         const Scalar c00 = Scalar(1) + gu(j), c01 = gv(j), c10 = gu(k), c11 = Scalar(1) + gv(k);
         det = c00 * c11 - c01 * c10;
-        if (!(abs(det) > Scalar(1e-12))) continue;
+        if (!(abs(det) > Tolerances<Scalar>::update_breakdown())) continue;
         // Y'^{-1} = Y^{-1} - (Y^{-1} Delta) (I + E^T Y^{-1} Delta)^{-1} E^T Y^{-1}
         r0 = (c11 * g.row(j) - c01 * g.row(k)).transpose() / det;
         r1 = (c00 * g.row(k) - c10 * g.row(j)).transpose() / det;
@@ -1580,7 +1583,7 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
     const int k = partner[static_cast<std::size_t>(j)];
     return k >= 0 && k < j;
   };
-  const Scalar floor = Scalar(n) * NumericTraits<Scalar>::epsilon() * std::max(h.norm(), Scalar(1e-300));
+  const Scalar floor = Scalar(n) * NumericTraits<Scalar>::epsilon() * std::max(h.norm(), std::numeric_limits<Scalar>::min());
   std::vector<detail::EigenvectorSpace<Scalar>> space(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     auto& sj = space[static_cast<std::size_t>(j)];
@@ -1620,7 +1623,7 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
           c(k) = std::polar(Scalar(1) + Scalar(k) / Scalar(4), Scalar(0.9) + Scalar(1.7) * Scalar(j) + Scalar(2.3) * Scalar(k));
       } else {
         if (diagonal) c = s.row(mode_of_pole[static_cast<std::size_t>(j)]).adjoint();
-        if (!(c.norm() > Scalar(1e-8))) {
+        if (!(c.norm() > detail::Tolerances<Scalar>::coefficient_floor())) {
           c.setZero();
           c(j % s.cols()) = 1;
         }
@@ -1668,7 +1671,7 @@ PolePlacement<Scalar> place_poles(const Eigen::Matrix<Complex<Scalar>, Eigen::Dy
     auto replace = [&](int j, const V& xj) -> Scalar {
       const V delta = xj - x.col(j);
       const C denominator = C(1) + (g.row(j) * delta).value();
-      if (!(abs(denominator) > Scalar(1e-12))) return std::numeric_limits<Scalar>::quiet_NaN();
+      if (!(abs(denominator) > detail::Tolerances<Scalar>::update_breakdown())) return std::numeric_limits<Scalar>::quiet_NaN();
       const V gd = g * delta;
       const Eigen::Matrix<C, 1, Eigen::Dynamic> gj = g.row(j) / denominator;
       g.noalias() -= gd * gj;

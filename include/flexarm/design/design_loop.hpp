@@ -128,13 +128,13 @@ std::optional<ExactDesign<Scalar>> exact_design(const BasicPlant<Scalar>& plant,
 /// The verdict's conclusions in the result (sec. 4.3.3: the closed-loop eigenvalues, as the
 /// verdict classified them), shared by both routes.
 template <class Scalar>
-void conclude(const BasicDesignSpec<Scalar>& spec, DesignResult<Scalar>& result) {
+void conclude(DesignResult<Scalar>& result) {
   const auto& v = result.verdict;
   result.specification_met = v.specification_met;
   result.higher_modes_certified = v.certified;
   result.higher_modes_found = v.found;
   result.higher_modes_counted = v.counted;
-  for (std::size_t k = 0; k < v.modes.size() && static_cast<int>(k) < spec.check_modes; ++k) result.higher_modes.push_back(v.modes[k]);
+  result.higher_modes = v.modes;  // every root the verdict examined (checked_root_count)
   result.dominant_placed = v.targets_met && v.targets_dominant;
   for (const auto& f : v.failures) result.warnings.push_back(f);
   for (const auto& w : v.warnings) result.warnings.push_back(w);
@@ -165,7 +165,7 @@ void finish_observer_design(const BasicPlant<Scalar>& plant, const BasicDesignSp
     result.verdict.failures.push_back("no compensator was computed: " + result.message);
   }
   std::tie(result.position_gain, result.velocity_gain) = joint_gains(*result.closed_loop_plant, result.joint);
-  conclude(spec, result);
+  conclude(result);
 }
 
 }  // namespace detail
@@ -256,7 +256,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   const bool partial_static = !observer && plant.outputs() < spec.model_order;
   if (partial_static) detail::check_static_output(plant, spec, result.targets);
   RootSearchOptions<Scalar> search;
-  search.count = std::max(static_cast<int>(all_targets.size()) + 2, spec.check_modes);
+  search.count = checked_root_count(spec);
 
   auto true_roots = detail::logged_search(current, search, 0, searches);
   // iteration 0: the dominant poles are the lowest-frequency ones
@@ -277,7 +277,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   }
   if (partial_static) {
     detail::finish_static_output_design(plant, spec, search, judge, result, on_iteration, searches);
-    detail::conclude(spec, result);
+    detail::conclude(result);
     return result;
   }
 
@@ -412,7 +412,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
   }
   std::tie(result.position_gain, result.velocity_gain) = detail::joint_gains(*result.closed_loop_plant, joint);
 
-  detail::conclude(spec, result);
+  detail::conclude(result);
   return result;
 }
 

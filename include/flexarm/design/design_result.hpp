@@ -88,7 +88,7 @@ struct DesignResult {
   /// The closed loop with the final gains against the targets (design/verdict.hpp).
   DesignVerdict<Scalar> verdict;
   bool specification_met = false;                   ///< verdict.specification_met
-  std::vector<ModeCheck<Scalar>> higher_modes;      ///< the first check_modes closed-loop eigenvalues, classified
+  std::vector<ModeCheck<Scalar>> higher_modes;      ///< every closed-loop eigenvalue the verdict examined (checked_root_count), classified
   /// The certificate of the closed-loop eigenvalue list (RootSet::certified and its counts).
   bool higher_modes_certified = false;
   int higher_modes_found = 0, higher_modes_counted = -1;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flexarm/modal/fit_options.hpp"
+#include "flexarm/roots/root_order.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm {
@@ -36,7 +37,10 @@ struct BasicDesignSpec {
   /// on poles of order one).
   Scalar tolerance = Scalar(1e-6);
   int max_iterations = 20;
-  int check_modes = 8;              ///< closed-loop eigenvalues examined after the loop
+  /// Closed-loop eigenvalues the verdict examines beyond the placed ones (the targets and, with
+  /// an observer, its targets: checked_root_count). Spillover shows in the modes just above the
+  /// modelled ones, so these are counted on top of the placed poles, never taken out of them.
+  int check_modes = 8;
   Scalar light_damping = Scalar(0.02);  ///< damping ratio below which a mode is flagged
   BasicFitOptions<Scalar> fit{};
   DesignMethod method = DesignMethod::loop;
@@ -66,6 +70,18 @@ struct BasicDesignSpec {
   /// from scratch (for comparison; not in the JSON spec).
   bool seed_searches = true;
 };
+
+/// The closed-loop roots a design's verdict examines (the lowest in magnitude, certified): every
+/// target with its conjugate, the observer's targets with an observer (the compensator's states
+/// are poles of the loop too), and check_modes more. With fewer, an observer design on a 4-state
+/// model checked 10 roots, 8 of them placed, and called a loop that was unstable at the next
+/// two modes "met" (examples/specs/two_link_strain_gauges.json).
+template <class Scalar>
+int checked_root_count(const BasicDesignSpec<Scalar>& spec) {
+  std::size_t placed = complete_conjugates(spec.targets).size();
+  if (spec.feedback == FeedbackStructure::observer) placed += complete_conjugates(spec.observer_targets).size();
+  return static_cast<int>(placed) + spec.check_modes;
+}
 
 using DesignSpec = BasicDesignSpec<double>;
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "flexarm/design/design_spec.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/modes/mode_shape.hpp"
 #include "flexarm/plant/plant.hpp"
 #include "flexarm/roots/root_order.hpp"
@@ -193,12 +194,6 @@ std::pair<Scalar, Scalar> joint_gains(const BasicPlant<Scalar>& plant, std::size
   return {Scalar(0), Scalar(0)};
 }
 
-/// An actuator moves a mode when its participation (ModeReadings) exceeds this: rounding
-/// leaves ~1e-15 where it does no work at all, and an actuator merely close to a node of the
-/// mode stays far above (a safety margin, not an accuracy goal).
-template <class Scalar>
-constexpr Scalar kParticipationTolerance = Scalar(1e-8);
-
 /// Calls f(k, lambda) once for each distinct modelled eigenvalue: the upper member of a pair
 /// stands for its conjugate, the first of repeated ones for its twins.
 template <class Scalar, class F>
@@ -237,7 +232,7 @@ void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Compl
   for_each_distinct_mode(modelled, [&](std::size_t k, const Complex<Scalar>& l) {
     const auto participation = mode_readings(plant, l).participation;
     const int shapes = static_cast<int>(participation.cols());
-    const int rank = readings_rank<Scalar>(participation, kParticipationTolerance<Scalar>);
+    const int rank = readings_rank<Scalar>(participation, Tolerances<Scalar>::participation());
     if (rank == shapes) return;
     std::ostringstream why;
     why << modelled_mode_text(k, l, shapes) << ") cannot be moved by the actuators: ";
@@ -255,11 +250,6 @@ void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Compl
   });
 }
 
-/// A sensor sees a mode when its relative reading (ModeReadings::observation) exceeds this: the
-/// same safety margin as kParticipationTolerance for the actuators.
-template <class Scalar>
-constexpr Scalar kObservationTolerance = Scalar(1e-8);
-
 /// Before an observer design: every modelled mode must be seen by the sensors (the rank of
 /// their observation, for repeated modes: a rigid-body motion needs a displacement sensor), or
 /// no observer can estimate it; throws naming the mode.
@@ -272,7 +262,7 @@ void check_observable(const BasicPlant<Scalar>& plant, const std::vector<Complex
       for (int i = 0; i < plant.outputs(); ++i)
         if (is_rate_sensor(plant.sensors()[static_cast<std::size_t>(i)].kind)) seen.row(i).setZero();
     const int shapes = static_cast<int>(seen.cols());
-    const int rank = readings_rank<Scalar>(seen, kObservationTolerance<Scalar>);
+    const int rank = readings_rank<Scalar>(seen, Tolerances<Scalar>::participation());
     if (rank == shapes) return;
     std::ostringstream why;
     why << modelled_mode_text(k, l, shapes) << ") is not seen by the sensors: ";
@@ -295,7 +285,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> real_gain(const ComplexMat
       imaginary = std::max(imaginary, abs(k(i, j).imag()));
       size = std::max(size, abs(k(i, j)));
     }
-  if (imaginary > Scalar(1e-8) * std::max(size, Scalar(1)))
+  if (imaginary > Tolerances<Scalar>::imaginary_gain() * std::max(size, Scalar(1)))
     warnings.push_back(subject + " an imaginary part of " + std::to_string(static_cast<double>(imaginary)) + " (dropped)");
   return k.real();
 }

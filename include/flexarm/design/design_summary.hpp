@@ -3,9 +3,9 @@
 /// \brief What a design's closed loop does: the mode shapes of its checked modes and the step
 /// summary of a reference step (issue 14, item 3), computed on request, not inside design().
 ///
-/// Mode shapes. The checked modes are the design's `higher_modes` (the first check_modes
-/// closed-loop eigenvalues in root order, the placed targets among them: what the verdict
-/// reports); one shape per conjugate pair (the member with Im >= 0) and per real root. Each is the
+/// Mode shapes. The checked modes are the design's `higher_modes` (the lowest
+/// checked_root_count closed-loop eigenvalues in root order, the placed targets among them: what
+/// the verdict reports); one shape per conjugate pair (the member with Im >= 0) and per real root. Each is the
 /// null vector of the closed loop's block system (any output feedback included), normalised as
 /// ModeShape: the largest |w| at the element ends is 1, real and positive there.
 ///

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "flexarm/chain/characteristic.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/roots/root_order.hpp"
 
@@ -32,14 +33,6 @@ struct ExactJointGains {
 
 namespace detail {
 
-/// Largest characteristic residual (CharacteristicValue::relative) accepted for a target with
-/// the exact gains: D is affine in k_eff, so a correct solve leaves rounding (~1e-14); a value
-/// far above that means the affine model did not hold (a bug, or gains so large that k_eff
-/// swamps the chain and the solve lost its digits).
-template <class Scalar>
-constexpr Scalar exact_root_residual() {
-  return Scalar(1e-8);
-}
 
 /// D(t) with the joint's position gain raised by x (ratio form: D(x) / D(0) as a plain complex,
 /// from the scaled values, so that neither overflows).
@@ -117,7 +110,7 @@ ExactJointGains<Scalar> exact_joint_gains(const BasicChain<Scalar>& chain, std::
   const auto closed = chain.with_joint_gains(joint, out.position_gain, out.velocity_gain);
   Scalar worst = 0;
   for (const auto& target : t) worst = std::max(worst, characteristic(closed, target).relative);
-  if (!(worst <= detail::exact_root_residual<Scalar>())) {
+  if (!(worst <= detail::Tolerances<Scalar>::exact_root_residual())) {
     out.message = "the gains do not make the targets roots (residual " + std::to_string(static_cast<double>(worst)) +
                   "): the affine solve lost its digits";
     return out;

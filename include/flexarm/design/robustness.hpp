@@ -345,8 +345,8 @@ RobustnessResult<Scalar> robustness(const BasicChain<Scalar>& closed_loop, std::
 }
 
 /// The robustness of a design's gains: `result.closed_loop` over the scans, with the design's
-/// stability margin and light damping, and its root count (max(model_order + 2, check_modes), as
-/// the design's own verdict).
+/// stability margin and light damping, and its root count (checked_root_count, as the design's
+/// own verdict).
 template <class Scalar>
 RobustnessResult<Scalar> robustness(const DesignResult<Scalar>& result, const BasicDesignSpec<Scalar>& design,
                                     const BasicRobustnessSpec<Scalar>& spec) {
@@ -355,7 +355,7 @@ RobustnessResult<Scalar> robustness(const DesignResult<Scalar>& result, const Ba
   verdict.stability_margin = design.stability_margin;
   verdict.light_damping = design.light_damping;
   RootSearchOptions<Scalar> search;
-  search.count = std::max(design.model_order + 2, design.check_modes);
+  search.count = checked_root_count(design);
   return robustness(*result.closed_loop, result.joint, result.targets, spec, verdict, search);
 }
 

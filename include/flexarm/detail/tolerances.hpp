@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Every internal threshold of the root search, the counting and the sizing, named once.
+/// \brief Every internal threshold of the algorithms, named once: the root search, the counting,
+/// the modal fit, the mode shapes, the pole placement, the design loop and the sizing.
 ///
 /// Each entry says what kind of number it is:
 ///  - **margin**: a safety margin, far from where the decision it guards could go wrong; any
@@ -89,6 +90,59 @@ struct Tolerances {
   /// precision) when its solution grows past this relative to the data, 1 / (16 eps): a
   /// solution that large carries no correct digit.
   static constexpr Scalar pole_growth() { return Scalar(1) / (Scalar(16) * limits::epsilon()); }
+
+  // --- the modal model (modal/) -----------------------------------------------------------
+
+  /// margin: the fit's sample circles (and the residues' contours) have a radius of at least
+  /// fit_radius_floor times the largest modelled |lambda|, so that an eigenvalue near 0 does not
+  /// get a circle too small to sample G(s) above its rounding.
+  static constexpr Scalar fit_radius_floor() { return Scalar(1e-3); }
+
+  // --- the mode shapes (modes/) -----------------------------------------------------------
+
+  /// margin: a singular value of the equilibrated block system counts as zero below this
+  /// fraction of the largest (at an eigenvalue the null directions sit at ~1e-15, the others,
+  /// for two distinct roots even 1e-6 apart, well above 1e-10).
+  static constexpr Scalar nullity() { return Scalar(1e-10); }
+  /// margin: a shape is normalised on its deflection unless that is below this fraction of the
+  /// largest state component at every station (zero to rounding: then on its slope).
+  static constexpr Scalar vanishing_component() { return Scalar(1e-8); }
+  /// accuracy: stations whose |w| is within this of the largest tie (symmetric modes), and the
+  /// leftmost of them fixes the sign, so that the sign is reproducible.
+  static constexpr Scalar normalisation_tie() { return Scalar(1e-6); }
+
+  // --- the pole placement (control/) --------------------------------------------------------
+
+  /// margin: the scaled products (characteristic coefficients, determinants) are rescaled by
+  /// an exact power of two when their size leaves [1/rescale, rescale], 2^332 for double (far
+  /// from over- and underflow; the rescaling changes no digit).
+  static constexpr Scalar product_rescale() { return power_of_two<Scalar>(limits::max_exponent * 83 / 256); }
+  /// accuracy: two requested poles are conjugates when they agree to this, relative (the user
+  /// typed them; a pair that differs in the 12th digit is one pair with a typo, not two poles).
+  static constexpr Scalar requested_conjugate() { return Scalar(1e-12); }
+  /// margin: a rank-one or rank-two update of the eigenvector basis is skipped when its
+  /// determinant is below this (the update would divide by rounding).
+  static constexpr Scalar update_breakdown() { return Scalar(1e-12); }
+  /// margin: a left-eigenvector coefficient below this norm is taken as absent and replaced by
+  /// a unit vector (it only starts the robust iteration).
+  static constexpr Scalar coefficient_floor() { return Scalar(1e-8); }
+  /// accuracy: the relative pole error of a placement is measured against at least this
+  /// fraction of the largest |pole| (a pole at or near 0 has no relative error of its own).
+  static constexpr Scalar pole_error_floor() { return Scalar(1e-3); }
+
+  // --- the design loop (design/) ------------------------------------------------------------
+
+  /// margin: an actuator moves a mode, and a sensor sees one, when its relative participation
+  /// or reading exceeds this: rounding leaves ~1e-15 where it does no work at all, and an
+  /// actuator or sensor merely close to a node of the mode stays far above.
+  static constexpr Scalar participation() { return Scalar(1e-8); }
+  /// margin: output gains of a real chain are real; an imaginary part above this relative to
+  /// the gains is reported (it means the placement paired the conjugates wrongly) and dropped.
+  static constexpr Scalar imaginary_gain() { return Scalar(1e-8); }
+  /// margin: the largest characteristic residual accepted for a target with the exact joint
+  /// gains: D is affine in the effective stiffness, so a correct solve leaves rounding (~1e-14);
+  /// far above that the affine model did not hold.
+  static constexpr Scalar exact_root_residual() { return Scalar(1e-8); }
 
   // --- the sizing (sizing/) ---------------------------------------------------------------
 

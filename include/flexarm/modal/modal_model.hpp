@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "flexarm/chain/characteristic.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/modal/fit_options.hpp"
 #include "flexarm/modal/residues.hpp"
 #include "flexarm/modes/mode_shape.hpp"
@@ -188,7 +189,7 @@ std::vector<Complex<Scalar>> fit_sample_points(const Eigen::Matrix<Complex<Scala
   const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
   Scalar floor = 0;
   for (int j = 0; j < lambdas.size(); ++j) floor = std::max(floor, abs(lambdas(j)));
-  floor *= Scalar(1e-3);
+  floor *= Tolerances<Scalar>::fit_radius_floor();
   std::vector<Complex<Scalar>> points;
   int zeros = 0;
   for (int j = 0; j < lambdas.size(); ++j) {

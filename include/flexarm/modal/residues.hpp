@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/plant/plant.hpp"
 #include "flexarm/response/transfer_function.hpp"
@@ -138,7 +139,7 @@ ResidueGeometry<Scalar> residue_geometry(const Eigen::Matrix<Complex<Scalar>, Ei
   // the fit's floor for eigenvalues near 0 (fit_sample_points)
   Scalar floor = 0;
   for (int j = 0; j < n; ++j) floor = std::max(floor, abs(eigenvalues(j)));
-  floor *= Scalar(1e-3);
+  floor *= Tolerances<Scalar>::fit_radius_floor();
   std::vector<C> distinct;
   for (int j = 0; j < n; ++j) {
     const auto it = std::find(distinct.begin(), distinct.end(), eigenvalues(j));

@@ -9,6 +9,7 @@
 
 #include "flexarm/chain/chain.hpp"
 #include "flexarm/detail/block_system.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/plant/plant.hpp"
 
 namespace flexarm {
@@ -75,11 +76,11 @@ void normalize_mode(const BlockSystem<Scalar>& sys, Eigen::Matrix<Complex<Scalar
       if (nodes[n].station) best = std::max(best, v);
     }
     // deflection unless it vanishes at every station (to rounding)
-    if (!(best > Scalar(1e-8) * state_scale)) continue;
+    if (!(best > Tolerances<Scalar>::vanishing_component() * state_scale)) continue;
     // ties (symmetric modes) go to the leftmost station, so the sign is reproducible
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       const Complex<Scalar> v = x(4 * static_cast<int>(n) + component);
-      if (nodes[n].station && abs(v) >= best * (Scalar(1) - Scalar(1e-6))) {
+      if (nodes[n].station && abs(v) >= best * (Scalar(1) - Tolerances<Scalar>::normalisation_tie())) {
         x /= component == kMinusW ? -v : v;  // w = -(-w)
         return;
       }
@@ -130,11 +131,6 @@ ModeShape<Scalar> sample_mode(const BasicChain<Scalar>& chain, const BlockSystem
   return out;
 }
 
-/// A singular value of the equilibrated block system counts as zero below this fraction of the
-/// largest (a safety margin: at an eigenvalue the search returns, the null directions sit at
-/// ~1e-15 and the others, for a pair of distinct roots even 1e-6 apart, well above 1e-10).
-template <class Scalar>
-constexpr Scalar kNullityTolerance = Scalar(1e-10);
 
 /// Independent null vectors of the block system at its s (the rank-q step of sec. 3.3.3:
 /// where P_h has rank 4 - q, q independent mode shapes exist, e.g. translation and rotation of a
@@ -183,7 +179,7 @@ Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> null_space(const 
     v_all = svd.matrixV();
   }
   int q = 1;
-  while (q < n && sv(n - 1 - q) <= kNullityTolerance<Scalar> * sv(0)) ++q;
+  while (q < n && sv(n - 1 - q) <= Tolerances<Scalar>::nullity() * sv(0)) ++q;
   Matrix x(n, q);
   residuals.assign(static_cast<std::size_t>(q), Scalar(0));
   const Scalar norm = sys.frobenius_norm();
