@@ -5,8 +5,8 @@
 #   Debian: a C++17 compiler, CMake, Eigen 3.4, nlohmann-json, Catch2 2.13, clang + its runtime
 #           (libFuzzer and the sanitizers); for the Python side (the test command) also Ninja,
 #           python3-venv and python3-dev
-#   PyPI:   numpy, scipy, pytest, pybind11, scikit-build-core (the bindings and their tests),
-#           matplotlib and python-control (test dependencies: the plot and export tests), mypy
+#   PyPI:   numpy, scipy, pytest, pybind11 and pybind11-stubgen (both pinned: the generated
+#           stubs), scikit-build-core (the bindings and their tests), matplotlib and python-control (test dependencies: the plot and export tests), mypy
 #           (stubtest), dask + distributed (the sweep tests on a LocalCluster), tqdm and pyarrow (the
 #           sweep's progress bar and Parquet output) -- always into a virtual environment, never
 #           into the system interpreter (Debian's own python3 refuses that anyway: PEP 668,
@@ -54,8 +54,15 @@ fi
 PY="$venv/bin/python"
 
 pymissing=()
-for m in numpy scipy pytest pybind11 scikit_build_core matplotlib control mypy dask distributed tqdm pyarrow; do
+for m in numpy scipy pytest scikit_build_core matplotlib control mypy dask distributed tqdm pyarrow; do
   "$PY" -c "import $m" 2>/dev/null || pymissing+=("${m//_/-}")
+done
+# pinned: pybind11 writes the extension's signatures and pybind11-stubgen the stubs made from
+# them, so the generated _core.pyi is the same on every machine only with these versions (the
+# pins of scripts/generate_stubs.py, which tests/python/test_stubs.py runs in its --check mode)
+for pin in pybind11==3.1.0 pybind11-stubgen==3.0.0; do
+  "$PY" -c "import importlib.metadata as m, sys; sys.exit(m.version('${pin%%==*}') != '${pin##*==}')" 2>/dev/null ||
+    pymissing+=("$pin")
 done
 if [ ${#pymissing[@]} -gt 0 ]; then
   echo "setup: installing Python packages into $venv: ${pymissing[*]}"

@@ -191,9 +191,16 @@ observer_targets : sequence of complex
       .def_readwrite("tolerance", &DesignSpec::tolerance, "|true - target| / |target| for convergence (dimensionless)")
       .def_readwrite("max_iterations", &DesignSpec::max_iterations, "iteration limit")
       .def_readwrite("check_modes", &DesignSpec::check_modes, "closed-loop eigenvalues examined beyond the placed poles")
-      .def("checked_root_count", &checked_root_count<double>,
-           "the closed-loop roots the verdict examines: the targets and the observer's (conjugates included) and "
-           "check_modes more")
+      .def("checked_root_count", &checked_root_count<double>, R"doc(
+The number of closed-loop roots a design's verdict examines (the lowest in magnitude, certified):
+every target with its conjugate, the observer targets too with ``feedback="observer"`` (the
+compensator's states are poles of the loop), and ``check_modes`` more, where spillover into the
+unmodelled modes shows.
+
+Returns
+-------
+int
+)doc")
       .def_readwrite("light_damping", &DesignSpec::light_damping, "damping ratio flagged as light (dimensionless)")
       .def_readwrite("fit", &DesignSpec::fit, "FitOptions of the modal fit")
       .def_property(

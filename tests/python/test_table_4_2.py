@@ -77,8 +77,11 @@ def test_result_is_complete(case: str) -> None:
     assert result.dominant_placed
     assert result.higher_modes_certified
     assert result.higher_modes_found == result.higher_modes_counted >= spec.design.check_modes
-    # the placed pair and check_modes roots beyond it (DesignSpec.checked_root_count)
-    assert len(result.higher_modes) == spec.design.checked_root_count() == spec.design.model_order + spec.design.check_modes
+    # the placed pair and check_modes roots beyond it (DesignSpec.checked_root_count), one more
+    # when the count cuts a conjugate pair (the search completes it: these loops have a real root)
+    count = spec.design.checked_root_count()
+    assert count == spec.design.model_order + spec.design.check_modes
+    assert count <= len(result.higher_modes) <= count + 1
     assert sum(m.placed for m in result.higher_modes) == spec.design.model_order
     # every reported higher mode is an eigenvalue of the closed loop: the dimensionless residual
     # of its characteristic function there is at the rounding floor (~16 b^2 eps <= 1e-13 for
