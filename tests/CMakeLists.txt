@@ -3,7 +3,19 @@ include(${Catch2_DIR}/Catch.cmake)
 
 # One test file per concept, tests/<area>/<concept>.test.cpp, all in one executable.
 file(GLOB_RECURSE FLEXARM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
-add_executable(flexarm_tests main.cpp ${FLEXARM_TEST_SOURCES})
+# design/long_double.test.cpp instantiates the whole design loop (the modal fit, the SVD, the
+# placement) for long double in the test itself, since libflexarm compiles it for double only:
+# the longest test file (221 s of CPU in release in the eighth session, 253 s on a loaded
+# machine in the ninth; 287 s of wall time in the last sanitizer build's Ninja log). The
+# sanitizer tree of scripts/test.sh leaves it out (OFF): there the same templates run for double
+# under ASan/UBSan in the other design tests, and the release tree compiles and runs this file.
+# The other tests' long-double parts (references for the double results: the chain, the root
+# search and the responses in long double, which libflexarm compiles) stay in both trees.
+option(FLEXARM_TEST_LONG_DOUBLE_DESIGN "Compile and run the design loop in long double (tests/design/long_double.test.cpp)" ON)
+if(NOT FLEXARM_TEST_LONG_DOUBLE_DESIGN)
+  list(REMOVE_ITEM FLEXARM_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/design/long_double.test.cpp)
+endif()
+add_executable(flexarm_tests main.cpp ${FLEXARM_TEST_SOURCES} support/fe_model.cpp)
 target_link_libraries(flexarm_tests PRIVATE flexarm::flexarm flexarm::io Catch2::Catch2)
 target_include_directories(flexarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(flexarm_tests PRIVATE
@@ -14,20 +26,22 @@ flexarm_project_warnings(flexarm_tests)
 # Compile time. Nearly all of it is the same Eigen/flexarm templates (the SVD, the eigen-solvers,
 # the modal fit, the placement and the design loop for complex matrices) instantiated again in
 # each test file that reaches them.
-# - FLEXARM_TEST_UNITY: the files that reach the design loop's templates, and those that solve
-#   the finite-element reference model (tests/support/fe_model.hpp: Eigen's generalized
-#   eigen-solver and RealQZ; design/observer and chain/fe_comparison were the two heaviest files
-#   after the group), are compiled as one translation unit, so each of those templates is
-#   instantiated once (the group below). All
+# - FLEXARM_TEST_UNITY: groups of test files that instantiate the same templates are compiled
+#   as one translation unit each, so that each of those templates is instantiated once per group
+#   (the groups below): the design group (the files that reach the design loop's templates and
+#   the finite-element reference model), the closed loops of designs, the JSON files. All
 #   test files in one unit would be cheaper still, but they share helper names in their anonymous
 #   namespaces (kPi, error_of, to_ld, ...): a unity build of them is ambiguous at best and a silent
-#   change of overload at worst. A file in the group must not declare a name that another file of
-#   the group declares too (the compiler reports a redefinition or an ambiguous call).
+#   change of overload at worst. A file in a group must not declare a name that another file of
+#   the group declares too (the compiler reports a redefinition or an ambiguous call), or it keeps
+#   its declarations in a namespace of its own (the JSON group).
+# - tests/support/fe_model.cpp: the finite-element reference model (Eigen's generalized
+#   eigen-solver, RealQZ) compiled once; tests/support/fe_model.hpp declares it extern.
 # - FLEXARM_TEST_PCH: the third-party headers and the umbrella header are precompiled once and not
 #   parsed again for each test file.
 # Files that must see their own header first (a header that "compiles on its own", a file that
 # "includes nothing" else) and main.cpp (Catch2's main, CATCH_CONFIG_MAIN) get neither.
-option(FLEXARM_TEST_UNITY "Compile the C++ test files that reach the design loop as one translation unit" ON)
+option(FLEXARM_TEST_UNITY "Compile groups of C++ test files that share templates as one translation unit each" ON)
 option(FLEXARM_TEST_PCH "Precompiled headers for the C++ test files" ON)
 set(flexarm_alone ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 foreach(file IN LISTS FLEXARM_TEST_SOURCES)
@@ -49,15 +63,31 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES COMP
 # -O0, it took 392 s in a clean Ninja build (and 324 s against 405 s at -O3 standalone, both
 # without the PCH), so the instantiation of the templates, not the optimiser, is its cost.
 if(FLEXARM_TEST_UNITY)
-  set(flexarm_design_group)
-  foreach(file design/design_loop control/pole_placement modal/modal_model design/observer chain/fe_comparison)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
-      list(APPEND flexarm_design_group ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
-    endif()
-  endforeach()
   set_target_properties(flexarm_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   # files without a group are compiled one by one, as without FLEXARM_TEST_UNITY
-  set_source_files_properties(${flexarm_design_group} PROPERTIES UNITY_GROUP design)
+  function(flexarm_test_group group)
+    foreach(file IN LISTS ARGN)
+      if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp)
+        set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${file}.test.cpp PROPERTIES UNITY_GROUP ${group})
+      endif()
+    endforeach()
+  endfunction()
+  flexarm_test_group(design design/design_loop control/pole_placement modal/modal_model design/observer chain/fe_comparison)
+  # The closed loops of the design results: the static output feedback, the design summary and
+  # the compensated plant. After the design group they were the three heaviest files compiled on
+  # their own (40, 37 and 32 s of wall time in the eighth session's release Ninja log; together,
+  # with the FE model in support/fe_model.cpp, 75 s of CPU on a loaded machine). A group of their
+  # own rather than more files in the design group: two units of about the same length keep both
+  # cores busy at the end of a build.
+  flexarm_test_group(closed_loop design/design_summary design/static_output plant/compensator)
+  # The JSON files: the spec, study and report parsers' tests and the command-line tests read and
+  # write JSON (nlohmann::json's parser and serializer, instantiated once per unit): 54 s of CPU
+  # in release for the group, 103 s for its eight files compiled one by one (same machine, same
+  # load). Each file
+  # keeps its declarations in a namespace of its own (cli_test, spec_test, ...), so no helper of
+  # one (kExe, error_of, run_cli, ...) meets another's, and its using-directives stay its own.
+  flexarm_test_group(json apps/cli apps/design_report_cli apps/response_cli apps/robustness_cli
+                     io/report io/response_spec io/spec sizing/sizing_spec)
 endif()
 if(FLEXARM_TEST_PCH)
   target_precompile_headers(flexarm_tests PRIVATE

@@ -17,6 +17,10 @@
 
 #include "support/cli_runner.hpp"
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace cli_test {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -325,3 +329,5 @@ TEST_CASE("design with an observer on the joint angle alone: exit 0 and the comp
     CHECK(near);
   }
 }
+
+}  // namespace cli_test

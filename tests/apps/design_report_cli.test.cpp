@@ -14,6 +14,10 @@
 
 #include "support/cli_runner.hpp"
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace design_report_cli_test {
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -95,3 +99,5 @@ TEST_CASE("design report: no step numbers for an observer or an unstable closed 
   CHECK(unstable.at("step_response").at("reason").get<std::string>().find("not stable") != std::string::npos);
   CHECK_FALSE(unstable.at("step_response").contains("steps"));
 }
+
+}  // namespace design_report_cli_test

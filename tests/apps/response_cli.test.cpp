@@ -25,6 +25,10 @@
 #include "flexarm/response/transfer_function.hpp"
 #include "support/cli_runner.hpp"
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace response_cli_test {
+
 namespace fs = std::filesystem;
 using flexarm::complex;
 
@@ -479,3 +483,5 @@ TEST_CASE("response CLI: the undamped spec loop: G(0) = 1/k, a frequency on an e
   CHECK(angle.at("relative_difference").at(1).is_null());
   CHECK(angle.at("exact").at("re").at(2).is_number());
 }
+
+}  // namespace response_cli_test

@@ -16,6 +16,10 @@
 
 #include "flexarm/io/robustness.hpp"
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace robustness_cli_test {
+
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
@@ -160,3 +164,5 @@ TEST_CASE("robustness spec: each bad field is refused with its JSON pointer", "[
   CHECK(study.robustness.scans[1].parameters[0].low == Approx(0.9).epsilon(1e-15));
   CHECK(study.robustness.scans[2].name == "/chain/2/EI");
 }
+
+}  // namespace robustness_cli_test

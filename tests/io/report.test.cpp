@@ -10,6 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace report_test {
+
 using namespace flexarm;
 
 namespace {
@@ -115,3 +119,5 @@ TEST_CASE("natural frequency and damping ratio", "[io][report]") {
   complex_to_json(z, complex(1.5, -2.5));
   CHECK(z.dump() == "[1.5,-2.5]");
 }
+
+}  // namespace report_test

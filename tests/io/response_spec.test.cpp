@@ -15,6 +15,10 @@
 
 #include "flexarm/io/response_spec.hpp"
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace response_spec_test {
+
 using namespace flexarm;
 using nlohmann::json;
 
@@ -246,3 +250,5 @@ TEST_CASE("response object: each bad field is refused with its JSON pointer", "[
     CHECK(message.rfind(c.message, 0) == 0);
   }
 }
+
+}  // namespace response_spec_test

@@ -14,6 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace spec_test {
+
 using namespace flexarm;
 using nlohmann::json;
 
@@ -455,3 +459,5 @@ TEST_CASE("load_spec rejects unusable paths, naming them", "[io][spec]") {
   CHECK(message(bad) == "/chain/0/EI: must be positive");
   fs::remove_all(dir);
 }
+
+}  // namespace spec_test

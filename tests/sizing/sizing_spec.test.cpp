@@ -16,6 +16,10 @@
 
 #include "flexarm/io/sizing_spec.hpp"
 
+// a namespace of its own for the unity group (tests/CMakeLists.txt): no name of this file
+// meets a name of another file of the group
+namespace sizing_spec_test {
+
 using namespace flexarm;
 
 namespace {
@@ -263,3 +267,5 @@ TEST_CASE("flexarm_design sizing: report, CSV and exit codes", "[sizing][cli]") 
   CHECK(run("--help > /dev/null") == 0);
   fs::remove_all(dir);
 }
+
+}  // namespace sizing_spec_test

@@ -290,4 +290,25 @@ std::vector<std::complex<Scalar>> fe_compensated_eigenvalues(const flexarm::Basi
   return fe_detail::finite_eigenvalues<Scalar>(a, b);
 }
 
+// Compiled once, in tests/support/fe_model.cpp, for the scalars the tests use: the real QZ
+// (Eigen::GeneralizedEigenSolver) and the assembly's column-pivoting QR would otherwise be
+// instantiated again in every test file that includes this header (several are compiled on
+// their own, outside the unity group of tests/CMakeLists.txt), twice per test command (the
+// release and the sanitizer trees). The assembly for double and long double (the time-response
+// test integrates the FE model in long double), the eigenvalues for double; anything else is
+// instantiated where it is used.
+#define FLEXARM_TEST_FE_ASSEMBLY(prefix, S) prefix FeMatrices<S> assemble_fe<S>(const flexarm::BasicChain<S>&, int);
+#define FLEXARM_TEST_FE_EIGENVALUES(prefix, S)                                                                    \
+  prefix std::vector<std::complex<S>> fe_detail::finite_eigenvalues<S>(const fe_detail::Matrix<S>&,                \
+                                                                       const fe_detail::Matrix<S>&);               \
+  prefix std::vector<std::complex<S>> fe_eigenvalues<S>(const FeMatrices<S>&);                                    \
+  prefix fe_detail::Vector<S> fe_joint_vector<S>(const flexarm::BasicChain<S>&, std::size_t, int);                \
+  prefix std::vector<std::complex<S>> fe_compensated_eigenvalues<S>(const flexarm::BasicChain<S>&, std::size_t, int, \
+                                                                    const fe_detail::Matrix<S>&,                  \
+                                                                    const fe_detail::Matrix<S>&,                  \
+                                                                    const fe_detail::Matrix<S>&);
+FLEXARM_TEST_FE_ASSEMBLY(extern template, double)
+FLEXARM_TEST_FE_ASSEMBLY(extern template, long double)
+FLEXARM_TEST_FE_EIGENVALUES(extern template, double)
+
 }  // namespace flexarm_test
