@@ -7,7 +7,9 @@
 #      suite (a skipped test fails the stage: FLEXARM_ALLOW_SKIPS, see tests/python/conftest.py),
 #      which runs mypy's stubtest on the extension's stubs (tests/python/test_stubs.py);
 #   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1;
-#      every test but the find_package consumer, which builds its own project);
+#      every test but the find_package consumer, which builds its own project, and the design
+#      loop in long double, tests/design/long_double.test.cpp, whose templates the other design
+#      tests run for double there: FLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF, see tests/CMakeLists.txt);
 #   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
 #      the analysis, seeded from examples/specs and tests/data/bad (header-only: no libflexarm);
 #   6. Debian's own /usr/bin/python3 first on the PATH (PEP 668, EXTERNALLY-MANAGED): setup.sh
@@ -83,9 +85,11 @@ export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$jobs}
 build_sanitize() {
   # -O1 -g1: ASan's usual level (every access still checked; line tables for the reports) at a
   # third of the compile time of -O2 -g. Only what ctest runs: the tests and the CLI they call.
-  # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan
+  # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan.
+  # Without the long-double design test (its templates run for double here; the release stage
+  # compiles and runs it): its longest test file, about 250 s of CPU of some 1600.
   cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined &&
+    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined -DFLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF &&
     cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design
 }
 build_fuzz() {
