@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief The first N eigenvalues of a chain: seeded Muller with deflation, certified by a count.
+/// \brief The first N eigenvalues of a chain: by the Wittrick-Williams count on a conservative
+/// chain, else seeded Muller with deflation certified by the argument principle.
 ///
-/// The search is a short driver (EigenvalueSearch::run) over named steps, as Spectra's
+/// find_eigenvalues takes the count where the physics allows it (RootSearchOptions::certificate,
+/// docs/wittrick_williams.md): roots/wittrick_williams.hpp brackets and certifies every root of
+/// a chain without dampers or velocity feedback from one sweep per count. Otherwise the search
+/// is a short driver (EigenvalueSearch::run) over named steps, as Spectra's
 /// compute() is: roots at the origin are counted and divided out (deflation), Muller runs are
 /// seeded along the axes and, if the count demands, on a polar grid (seeding), and the roots
 /// found are certified by an argument-principle count between the N-th root and the next
@@ -21,51 +25,10 @@
 #include "flexarm/roots/argument_principle.hpp"
 #include "flexarm/roots/muller.hpp"
 #include "flexarm/roots/root_order.hpp"
+#include "flexarm/roots/root_set.hpp"
+#include "flexarm/roots/wittrick_williams.hpp"
 
 namespace flexarm {
-
-template <class Scalar>
-struct Root {
-  Complex<Scalar> value;
-  /// Residual of the characteristic function at the root (CharacteristicValue::relative: |D|
-  /// over the magnitudes of its terms, the same number in any units; docs/residual.md).
-  Scalar residual = 0;
-  /// Muller iterations of the run that found the root (its conjugate shares them); 0 for a
-  /// root at s = 0, which is counted by the argument principle, not iterated to.
-  int iterations = 0;
-};
-
-template <class Scalar>
-struct RootSet {
-  std::vector<Root<Scalar>> roots;  ///< ordered by |s|, then by imaginary part (conjugates adjacent)
-  Status status = Status::failed;
-  /// Roots found and roots counted (argument principle) in |s| < radius; certified when equal.
-  int found_in_disc = 0;
-  /// The count, or nothing when the contour could not be resolved (or none was drawn).
-  std::optional<int> counted_in_disc;
-  Scalar radius = 0;
-  bool certified = false;  ///< found_in_disc == counted_in_disc (then status is converged)
-  int evaluations = 0;
-  std::string message;
-};
-
-template <class Scalar>
-struct RootSearchOptions {
-  int count = 10;  ///< N: the roots of smallest magnitude; a conjugate pair cut by N is completed
-  MullerOptions<Scalar> muller{};
-  int max_rounds = 6;  ///< rounds of seeding (each round widens or densifies the seeds)
-  /// Roots within this relative distance are one root (two Muller runs that met the same root).
-  Scalar duplicate_tolerance = Scalar(1e-9);
-  /// A root whose imaginary part is below this times |s| is taken as real (the characteristic
-  /// function of a real chain is real on the real axis, so such a root is real to rounding).
-  Scalar real_tolerance = Scalar(1e-10);
-  /// Roots of a neighbouring chain (the previous point of a scan or sweep): a Muller run starts
-  /// from each (upper members; zeros skipped) before any other seed, and when these runs give
-  /// the first `count` roots the argument principle certifies them at once, as it certifies any
-  /// other list, and the axes are never swept. When they do not, the search goes on as without
-  /// seeds. Seeds change how many evaluations the roots cost, never whether they are certified.
-  std::vector<Complex<Scalar>> seeds;
-};
 
 namespace detail {
 
@@ -73,28 +36,6 @@ namespace detail {
 /// 2000 eigenvalues of beams need ~23 000 seeds (6 rounds) and ~8 pi 2000 = 50 000 arc samples.
 constexpr int kMaxImaginarySeeds = 1 << 20;
 constexpr int kMaxArcSamples = 1 << 16;
-
-/// Sum over beams of L (mu/EI)^(1/4): beta_total = G sqrt(omega) on the imaginary axis, and beam
-/// eigenvalues come about once per pi of beta_total, so omega(phi) = (pi phi / G)^2 spaces seeds
-/// by mode count phi.
-template <class Scalar>
-Scalar beta_growth(const BasicChain<Scalar>& chain) {
-  using std::pow;
-  Scalar g = 0;
-  for (const auto& e : chain.elements())
-    if (const auto* b = std::get_if<BasicBeam<Scalar>>(&e)) g += b->length * pow(b->mu / b->EI, Scalar(0.25));
-  return g;
-}
-
-/// omega at mode count phi, for a chain of beta_growth g: (pi phi / g)^2; a chain without beams
-/// gets log-spaced frequencies, 10^(phi - 3). The search spaces its seeds by it, and its value at
-/// phi = 1/2 (omega1) is the scale of the disc that counts the roots at s = 0.
-template <class Scalar>
-Scalar mode_count_frequency(Scalar g, Scalar phi) {
-  using std::pow;
-  const Scalar pi = Scalar(3.14159265358979323846264338327950288L);
-  return g > 0 ? pow(pi * phi / g, Scalar(2)) : pow(Scalar(10), phi - Scalar(3));
-}
 
 /// The found roots (upper members) with their conjugates and the zero root's multiplicity, in
 /// the order of RootOrder; each carries the iterations of the run that found it.
@@ -163,6 +104,9 @@ class EigenvalueSearch {
                    const RootSearchOptions<Scalar>& options)
       : chain_(chain), f_(characteristic_function), residual_(residual), options_(options), g_(beta_growth(chain)) {
     FLEXARM_CHECK(options.count >= 1, "count", "must be at least 1");
+    FLEXARM_CHECK(options.certificate != Certificate::wittrick_williams, "certificate",
+                  "wittrick_williams applies to find_eigenvalues of a conservative chain (its own characteristic), "
+                  "not to another characteristic function such as a closed loop's: use automatic or argument_principle");
     omega1_ = omega_at(Scalar(0.5));
     // seeds are spaced from omega1 (zero or inf would never end the real-axis sweep); validated
     // beams keep it inside the range (BasicBeam::max_frequency_decades)
@@ -489,23 +433,36 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
 }
 
 /// \brief The first N eigenvalues (roots of det P_h(s), eq. 8) of a chain by magnitude,
-/// certified by an argument-principle count.
+/// certified by a count: the Wittrick-Williams count on a conservative chain, the argument
+/// principle otherwise.
 ///
-/// Method: Muller runs seeded along the imaginary axis (where lightly damped modes lie), along
-/// the real axis (overdamped and unstable real roots) and, if the count demands, on a polar
-/// grid of the upper half plane; each run deflates the nearby roots already found so that it
-/// cannot return to them. Roots of real chains come in conjugate pairs, so only Im s >= 0 is
-/// searched. Roots at s = 0 are counted by the argument principle in a tiny disc and divided
+/// Method on a conservative chain (is_conservative: no damper, no velocity feedback, no negative
+/// joint stiffness), unless options.certificate asks for the contour: the eigenvalues are
+/// s = +-i omega, the count of natural frequencies below omega (one sweep of the dynamic
+/// stiffness) brackets each, a safeguarded false position on D(i omega) along the axis solves
+/// it, and the count at a radius between the N-th root and the next certifies the set
+/// (detail::eigenvalues_by_count, find_natural_frequencies). Rigid-body motions come from the
+/// chain's kinematics as double roots at 0, checked against D(0). If the count cannot certify
+/// (a flexible frequency below its resolution of rigid motions, 1e-6 omega1; a massless
+/// mechanism; kinematics and D(0) disagreeing), `automatic` falls back to the contour and says
+/// so in the message (the evaluations then include the count's). Seeds are not used there.
+///
+/// Method otherwise: Muller runs seeded along the imaginary axis (where lightly damped modes
+/// lie), along the real axis (overdamped and unstable real roots) and, if the count demands, on
+/// a polar grid of the upper half plane; each run deflates the nearby roots already found so
+/// that it cannot return to them. Roots of real chains come in conjugate pairs, so only Im s >= 0
+/// is searched. Roots at s = 0 are counted by the argument principle in a tiny disc and divided
 /// out exactly. The result is certified when the argument principle counts as many roots in
 /// |s| < R as were found, with R between the N-th root and the next.
 /// \param chain the arm (any units; the eigenvalues are in 1/time of those units)
 /// \param options N (`count`, default 10: a conjugate pair cut by N is completed, so up to
-///   N + 1 roots come back) and the search's tolerances
+///   N + 1 roots come back), the certificate (default automatic) and the search's tolerances
 /// \return the roots by |s|, then Im s (conjugates adjacent), each with its dimensionless
-///   residual and Muller iterations; `certified` and Status::converged when the count agrees,
-///   otherwise Status::max_iterations and a message saying what was found and counted.
-///   Non-convergence is reported, never thrown.
-/// \throws invalid_argument if count < 1 or the chain's frequency scale is out of range
+///   residual and iterations; `certificate` says which count was taken; `certified` and
+///   Status::converged when the count agrees, otherwise another status and a message saying
+///   what was found and counted. Non-convergence is reported, never thrown.
+/// \throws invalid_argument if count < 1, if the chain's frequency scale is out of range, or if
+///   options.certificate is wittrick_williams and the chain is not conservative (the reason named)
 /// \code
 /// const Chain arm({RotaryJoint{}, Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
 /// const RootSet<double> roots = find_eigenvalues(arm, {});  // the first 10 by |s|
@@ -514,8 +471,25 @@ RootSet<Scalar> find_eigenvalues_of(const BasicChain<Scalar>& chain, F&& charact
 /// \endcode
 template <class Scalar>
 RootSet<Scalar> find_eigenvalues(const BasicChain<Scalar>& chain, const RootSearchOptions<Scalar>& options = {}) {
-  return find_eigenvalues_of(
-      chain, [&chain](const Complex<Scalar>& s) { return characteristic_value(chain, s); }, options);
+  FLEXARM_CHECK(options.count >= 1, "count", "must be at least 1");
+  // the contour (reached with automatic or argument_principle only: a forced count never takes it)
+  auto contour = [&chain, &options] {
+    return find_eigenvalues_of(
+        chain, [&chain](const Complex<Scalar>& s) { return characteristic_value(chain, s); }, options);
+  };
+  if (options.certificate == Certificate::argument_principle) return contour();
+  const ConservativeCheck check = is_conservative(chain);
+  if (!check) {
+    FLEXARM_CHECK(options.certificate != Certificate::wittrick_williams, "certificate",
+                  "wittrick_williams needs a conservative chain: " << check.reason);
+    return contour();
+  }
+  RootSet<Scalar> counted = detail::eigenvalues_by_count(chain, options.count);
+  if (counted.certified || options.certificate == Certificate::wittrick_williams) return counted;
+  RootSet<Scalar> out = contour();
+  out.evaluations += counted.evaluations;
+  out.message += " (the argument principle, after the Wittrick-Williams count could not certify: " + counted.message + ")";
+  return out;
 }
 
 }  // namespace flexarm

@@ -34,7 +34,8 @@
 #include "flexarm/detail/beam_functions.hpp"
 #include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
-#include "flexarm/roots/search.hpp"
+#include "flexarm/roots/root_order.hpp"
+#include "flexarm/roots/root_set.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm {
@@ -131,6 +132,10 @@ struct WittrickTolerances {
   /// with the rest clamped): the count is taken at omega (1 + k nudge) for k = 1..retries
   static constexpr Scalar nudge() { return Scalar(4) * limits::epsilon(); }
   static constexpr int retries() { return 3; }
+  /// accuracy: find_eigenvalues takes the count's roots only when every residual
+  /// (CharacteristicValue::relative) is below this (issue 13: every accepted root below 1e-12;
+  /// a root of the stable characteristic has ~0.27 b eps, 2e-13 at b = 1600), else the contour.
+  static constexpr Scalar accepted_residual() { return Scalar(1e-12); }
 };
 
 /// J0 of a beam: its clamped-clamped natural frequencies below omega, the roots of
@@ -600,6 +605,12 @@ struct NaturalFrequencySet {
   /// counted_in_disc and found_in_disc are twice those numbers, the roots in |s| < radius).
   RootSet<Scalar> roots;
   int zero_modes = 0;
+  /// Flexible frequencies placed by the count alone, with no sign change of D(i omega) in their
+  /// interval: a root of even multiplicity, frequencies repeated to the last bits, or the count
+  /// off by its rounding at an end of the interval (then the frequency is off by as much, up to
+  /// ~1e-6 relative behind very stiff supports). find_eigenvalues refuses the count's result
+  /// when there are any and takes the contour; 0 when every frequency is bracketed by D.
+  int unbracketed = 0;
   int count_evaluations = 0;           ///< sweeps of the Wittrick-Williams count
   int characteristic_evaluations = 0;  ///< characteristic(chain, i omega): the solves and residuals
 };
@@ -715,6 +726,7 @@ class NaturalFrequencySearch {
       if (iv.lo > Scalar(0) && iv.hi - iv.lo <= options_.relative_tolerance * iv.hi) {
         // a repeated frequency (m of them within the last bits): the count cannot split it
         for (int k = 0; k < m; ++k) frequencies_.push_back({(iv.lo + iv.hi) / 2, 0});
+        unbracketed_ += m;
         if (iv.count_hi >= target_) return finish_isolated(iv);
         continue;
       }
@@ -766,7 +778,8 @@ class NaturalFrequencySearch {
   bool solve(const Interval& iv) {
     const Scalar tolerance = options_.relative_tolerance * iv.hi;
     const Scalar flo = axis_value(iv.lo), fhi = axis_value(iv.hi);
-    if ((flo < 0) != (fhi < 0) && flo != Scalar(0) && fhi != Scalar(0)) {
+    auto changes = [](Scalar a, Scalar b) { return (a < 0) != (b < 0) && a != Scalar(0) && b != Scalar(0); };
+    if (changes(flo, fhi)) {
       Scalar root = 0;
       int iterations = 0;
       if (bracketed_solve(iv.lo, iv.hi, flo, fhi, tolerance, root, iterations)) {
@@ -774,6 +787,15 @@ class NaturalFrequencySearch {
         return true;
       }
     }
+    // No sign change of D (or the solve did not finish): a root of even multiplicity, or the
+    // count off by a little at an end of the interval. The count's pivots are exact only to the
+    // rounding of the elimination: where a frequency of the chain nearly coincides with one of a
+    // part of it (a soft joint or a stiff support decouples the links) an earlier pivot is near
+    // zero and the count's switch moves (measured: 5.6e-10 relative on Fig. 4-1's 15th
+    // frequency, 5e-7 between the members of a pair 1e-6 apart behind a 1e12 support). The
+    // count's bisection places the root to its own switch, and the root is marked as not
+    // bracketed by D (NaturalFrequencySet::unbracketed): find_eigenvalues then takes the contour.
+    ++unbracketed_;
     Scalar lo = iv.lo, hi = iv.hi;
     int steps = 0;
     while (hi - lo > tolerance) {
@@ -869,6 +891,7 @@ class NaturalFrequencySearch {
     set.certified = complete && found == counted;
     set.status = set.certified ? Status::converged : Status::max_iterations;
     set.evaluations = out_.count_evaluations + out_.characteristic_evaluations;
+    out_.unbracketed = unbracketed_;
     set.message = set.certified ? "certified: " + std::to_string(found) + " natural frequencies (" +
                                       std::to_string(out_.zero_modes) + " rigid-body) found and counted below omega = " +
                                       detail::format_number(radius)
@@ -883,6 +906,7 @@ class NaturalFrequencySearch {
   Scalar floor_ = 0;
   Scalar growth_ = beta_growth(chain_);
   std::vector<Found> frequencies_;
+  int unbracketed_ = 0;
   std::array<std::pair<Scalar, Scalar>, 4> cache_{};  ///< (omega, axis value); omega 0 is never asked
   std::size_t next_cache_ = 0;
   NaturalFrequencySet<Scalar> out_;
@@ -908,5 +932,106 @@ NaturalFrequencySet<Scalar> find_natural_frequencies(const BasicChain<Scalar>& c
   FLEXARM_CHECK(n >= 1, "n", "must be at least 1 (got " << n << ")");
   return detail::NaturalFrequencySearch<Scalar>(chain, n, options).run();
 }
+
+
+namespace detail {
+
+/// find_eigenvalues of a conservative chain by the count (Certificate::wittrick_williams): the
+/// first `count` roots of D(s) by |s|, as the argument-principle search defines them (a
+/// conjugate pair cut by `count` completed, zero roots counted with their multiplicity,
+/// magnitudes repeated to RootOrder::conjugate_tolerance kept together), certified by the
+/// count at a radius halfway between the last root kept and the next, as the contour's.
+///
+/// The rigid-body motions (rigid_body_modes, from the kinematics) are double roots of D at 0;
+/// D(0) is checked to be zero exactly when there are any (the test the contour search uses to
+/// look for zero roots, CharacteristicValue::relative below Tolerances::zero_value), so the
+/// kinematics and D agree before the count is trusted with them. Status failed (nothing
+/// certified, the caller may take the contour) when they do not, when the count fails
+/// (find_natural_frequencies: a frequency below the rigid motions' resolution, a massless
+/// mechanism) or when the count at the radius disagrees.
+template <class Scalar>
+RootSet<Scalar> eigenvalues_by_count(const BasicChain<Scalar>& chain, int count) {
+  using std::abs;
+  using C = Complex<Scalar>;
+  RootSet<Scalar> out;
+  out.certificate = Certificate::wittrick_williams;
+  const int zero_modes = rigid_body_modes(chain);
+  const auto at_zero = characteristic(chain, C(0));
+  out.evaluations = 1;
+  const bool zero_root = at_zero.relative < Tolerances<Scalar>::zero_value() || at_zero.value.mantissa == C(0);
+  if (zero_root != (zero_modes > 0)) {
+    out.message = "the Wittrick-Williams count cannot certify the roots at s = 0: the chain's kinematics give " +
+                  std::to_string(zero_modes) + " rigid-body motion(s) but D(0) is " + (zero_root ? "" : "not ") +
+                  "zero (relative " + format_number(at_zero.relative) + ")";
+    return out;
+  }
+  // frequencies: two roots each (+-i omega, or a double zero); one more than needed, for the
+  // radius between the last kept and the next; more when the next repeats the last
+  const int n = count / 2 + count % 2;
+  NaturalFrequencySet<Scalar> set;
+  std::size_t k = 0;
+  for (int wanted = n + 1, attempt = 0;; wanted *= 2, ++attempt) {
+    set = find_natural_frequencies(chain, wanted);
+    out.evaluations += set.roots.evaluations;
+    if (!set.roots.certified) {
+      out.status = set.roots.status == Status::converged ? Status::max_iterations : set.roots.status;
+      out.message = "the Wittrick-Williams count did not certify the frequencies: " + set.roots.message;
+      return out;
+    }
+    if (set.unbracketed > 0) {
+      out.status = Status::max_iterations;
+      out.message = "the Wittrick-Williams count placed " + std::to_string(set.unbracketed) +
+                    " frequency(ies) without a sign change of D in its interval (a repeated frequency, or the "
+                    "count's rounding near a frequency of a part of the chain): not certified by the count";
+      return out;
+    }
+    const auto& f = set.frequencies;
+    k = std::min(static_cast<std::size_t>(n), f.size());
+    while (k < f.size() && abs(f[k] - f[k - 1]) <= RootOrder<Scalar>::conjugate_tolerance() * f[k]) ++k;
+    // done when a next frequency sets the radius, or the spectrum is finite and all of it came back
+    if (k < f.size() || static_cast<int>(f.size()) < wanted) break;
+    if (attempt == 3) {
+      out.status = Status::max_iterations;
+      out.message = "the Wittrick-Williams count: frequency " + std::to_string(n) + " is repeated past frequency " +
+                    std::to_string(f.size()) + " (no gap for the certifying radius)";
+      return out;
+    }
+  }
+  const auto& f = set.frequencies;
+  Scalar radius;
+  if (k < f.size())
+    radius = (f[k - 1] + f[k]) / 2;
+  else  // a finite spectrum, whole: well beyond its largest frequency, as the contour's
+    radius = f.back() > Scalar(0) ? Scalar(4) * f.back() : count_frequency_scale(chain);
+  const NaturalFrequencyCount counted = count_natural_frequencies_below(chain, radius);
+  ++out.evaluations;
+  out.radius = radius;
+  out.found_in_disc = 2 * static_cast<int>(k);
+  if (counted.status == Status::converged) out.counted_in_disc = 2 * counted.count;
+  out.roots.assign(set.roots.roots.begin(), set.roots.roots.begin() + static_cast<std::ptrdiff_t>(2 * k));
+  // every root must be one of D to rounding: a root placed by the count alone where D showed no
+  // sign change (an even multiplicity, or the count's switch off by more than its window) is
+  // refused here, and the caller takes the contour
+  for (const auto& r : out.roots)
+    if (!(r.residual < WittrickTolerances<Scalar>::accepted_residual())) {
+      out.status = Status::max_iterations;
+      out.message = "the Wittrick-Williams count's root " + format_number(r.value.imag()) + " has residual " +
+                    format_number(r.residual) + ", not below " + format_number(WittrickTolerances<Scalar>::accepted_residual());
+      return out;
+    }
+  out.certified = out.counted_in_disc && *out.counted_in_disc == out.found_in_disc;
+  out.status = out.certified ? Status::converged : Status::max_iterations;
+  if (out.certified)
+    out.message = "certified by the Wittrick-Williams count: " + std::to_string(2 * k) + " roots (" + std::to_string(k) +
+                  " natural frequencies, " + std::to_string(zero_modes) + " rigid-body) found and counted in |s| < " +
+                  format_number(radius);
+  else
+    out.message = "not certified: " + std::to_string(2 * k) + " roots found in |s| < " + format_number(radius) +
+                  ", the Wittrick-Williams count gives " +
+                  (counted.status == Status::converged ? std::to_string(2 * counted.count) : counted.message);
+  return out;
+}
+
+}  // namespace detail
 
 }  // namespace flexarm
