@@ -58,11 +58,15 @@ TEST_CASE("every root carries the Muller iterations of the run that found it", "
   // to: 0 iterations; certification.test.cpp checks the multiplicity), and flexible pairs (each found by one Muller run, which takes at
   // least one step and at most max_iterations). The runs are internal to the search, so the
   // bounds are the check: a field left unfilled (always 0) fails the lower bound.
+  // The chain is conservative: the Muller runs are the contour path's (forced here; the
+  // Wittrick-Williams path's iterations are checked below).
   const Chain free_free({Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
   RootSearchOptions<double> options;
   options.count = 8;
+  options.certificate = Certificate::argument_principle;
   const auto roots = find_eigenvalues(free_free, options);
   REQUIRE(roots.certified);
+  REQUIRE(roots.certificate == Certificate::argument_principle);
   int zero = 0;
   for (std::size_t i = 0; i < roots.roots.size(); ++i) {
     const auto& r = roots.roots[i];
@@ -75,6 +79,34 @@ TEST_CASE("every root carries the Muller iterations of the run that found it", "
       CHECK(r.iterations <= options.muller.max_iterations);
     }
     // the two members of a conjugate pair come from one run
+    if (i + 1 < roots.roots.size() && roots.roots[i + 1].value == std::conj(r.value) && r.value.imag() != 0)
+      CHECK(roots.roots[i + 1].iterations == r.iterations);
+  }
+  CHECK(zero == 4);
+}
+
+TEST_CASE("on the Wittrick-Williams path every root carries the iterations of its bracketed solve", "[roots][search]") {
+  // the default on the same free-free beam: zeros (the kinematics' rigid motions) 0 iterations,
+  // each flexible pair the steps of one solve along the axis (false position, or the count's
+  // bisection where D's sign does not change: at least one step, at most 100 + 64 of them,
+  // NaturalFrequencyOptions::max_iterations and the bisection of a double's bits)
+  const Chain free_free({Beam{1.0, 1.0, 1.0}}, Boundary::free, Boundary::free);
+  RootSearchOptions<double> options;
+  options.count = 8;
+  const auto roots = find_eigenvalues(free_free, options);
+  REQUIRE(roots.certified);
+  REQUIRE(roots.certificate == Certificate::wittrick_williams);
+  int zero = 0;
+  for (std::size_t i = 0; i < roots.roots.size(); ++i) {
+    const auto& r = roots.roots[i];
+    INFO("root " << r.value << ": " << r.iterations << " iterations");
+    if (r.value == complex(0)) {
+      ++zero;
+      CHECK(r.iterations == 0);
+    } else {
+      CHECK(r.iterations >= 1);
+      CHECK(r.iterations <= 164);
+    }
     if (i + 1 < roots.roots.size() && roots.roots[i + 1].value == std::conj(r.value) && r.value.imag() != 0)
       CHECK(roots.roots[i + 1].iterations == r.iterations);
   }

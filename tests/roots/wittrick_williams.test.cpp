@@ -139,6 +139,7 @@ TEST_CASE("wittrick-williams: the count equals the argument principle's on every
     REQUIRE(is_conservative(t.chain));
     RootSearchOptions<double> options;
     options.count = 2 * t.modes;
+    options.certificate = Certificate::argument_principle;  // the contour's roots: independent of the count
     const auto roots = find_eigenvalues(t.chain, options);
     REQUIRE(roots.certified);
     std::vector<double> omegas;
@@ -186,6 +187,7 @@ TEST_CASE("wittrick-williams: rigid-body motions from the kinematics agree with 
     CHECK(count.zero_modes == c.zero_modes);
     RootSearchOptions<double> options;
     options.count = 2 * c.zero_modes + 2;
+    options.certificate = Certificate::argument_principle;  // the tiny disc's count, not the kinematics again
     const auto roots = find_eigenvalues(c.chain, options);
     REQUIRE(roots.certified);
     int zeros = 0;
@@ -323,7 +325,7 @@ TEST_CASE("wittrick-williams: find_natural_frequencies against closed forms", "[
   }
 }
 
-TEST_CASE("wittrick-williams: find_natural_frequencies agrees with find_eigenvalues on every conservative test chain",
+TEST_CASE("wittrick-williams: find_natural_frequencies agrees with find_eigenvalues' contour on every conservative test chain",
           "[wittrick]") {
   // two independent searches on the same D(s): Muller stops at 1e-13 relative (MullerOptions),
   // the bracket here at 4 eps, so 1e-12 relative covers both stopping rules with a factor of ten
@@ -334,6 +336,7 @@ TEST_CASE("wittrick-williams: find_natural_frequencies agrees with find_eigenval
     REQUIRE(set.roots.certified);
     RootSearchOptions<double> options;
     options.count = 2 * t.modes;
+    options.certificate = Certificate::argument_principle;  // the contour search, independent of the count
     const auto roots = find_eigenvalues(t.chain, options);
     REQUIRE(roots.certified);
     REQUIRE(set.roots.roots.size() == roots.roots.size());
