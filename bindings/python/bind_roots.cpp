@@ -39,6 +39,20 @@ max_step : float
       .def_readwrite("max_iterations", &Muller::max_iterations, "iterations per run")
       .def_readwrite("max_step", &Muller::max_step, "largest step (1/time); 0: no limit");
 
+  py::enum_<Certificate>(m, "Certificate", R"doc(
+How a root set is proved complete: asked in `RootSearchOptions.certificate`, reported in
+`RootSet.certificate` (docs/wittrick_williams.md).
+
+- ``automatic`` (options only): the Wittrick-Williams count for a conservative chain (no
+  dampers, no velocity feedback), else the argument principle.
+- ``argument_principle``: the winding of D(s) on ``|s| = radius`` (any chain).
+- ``wittrick_williams``: the count of natural frequencies below ``radius`` (conservative chains).
+)doc")
+      .value("automatic", Certificate::automatic, "the count where it applies, else the contour")
+      .value("argument_principle", Certificate::argument_principle, "the argument principle's contour")
+      .value("wittrick_williams", Certificate::wittrick_williams, "the Wittrick-Williams count");
+  set_str(m.attr("Certificate"), [](Certificate c) { return std::string(to_string(c)); });
+
   py::class_<Options>(m, "RootSearchOptions", R"doc(
 Options of `find_eigenvalues`.
 
@@ -55,29 +69,38 @@ duplicate_tolerance : float
     Roots closer than this relative distance are one root (dimensionless).
 real_tolerance : float
     A root with ``|Im s| <= real_tolerance * |s|`` is taken as real (dimensionless).
+certificate : Certificate
+    Which count certifies the roots: ``automatic`` (the Wittrick-Williams count on a
+    conservative chain, else the argument principle), or either one forced
+    (``wittrick_williams`` on a chain that is not conservative raises ValueError).
 )doc")
-      .def(py::init([](int count, const Muller& muller, int max_rounds, double duplicate_tolerance, double real_tolerance) {
+      .def(py::init([](int count, const Muller& muller, int max_rounds, double duplicate_tolerance, double real_tolerance,
+                       Certificate certificate) {
              Options o;
              o.count = count;
              o.muller = muller;
              o.max_rounds = max_rounds;
              o.duplicate_tolerance = duplicate_tolerance;
              o.real_tolerance = real_tolerance;
+             o.certificate = certificate;
              return o;
            }),
            arg("count") = Options{}.count, arg("muller") = Muller{}, arg("max_rounds") = Options{}.max_rounds,
-           arg("duplicate_tolerance") = Options{}.duplicate_tolerance, arg("real_tolerance") = Options{}.real_tolerance)
+           arg("duplicate_tolerance") = Options{}.duplicate_tolerance, arg("real_tolerance") = Options{}.real_tolerance,
+           arg("certificate") = Options{}.certificate)
       .def_readwrite("count", &Options::count, "N: the eigenvalues of smallest magnitude wanted")
       .def_readwrite("muller", &Options::muller, "options of each Muller run")
       .def_readwrite("max_rounds", &Options::max_rounds, "rounds of seeding")
       .def_readwrite("duplicate_tolerance", &Options::duplicate_tolerance, "relative distance of duplicate roots")
-      .def_readwrite("real_tolerance", &Options::real_tolerance, "relative |Im s| below which a root is real");
+      .def_readwrite("real_tolerance", &Options::real_tolerance, "relative |Im s| below which a root is real")
+      .def_readwrite("certificate", &Options::certificate, "which count certifies the roots (Certificate)");
 
   py::class_<R>(m, "Root", "One eigenvalue found by `find_eigenvalues`.")
       .def_readonly("value", &R::value, "the eigenvalue s (1/time)")
       .def_readonly("residual", &R::residual,
                     "dimensionless residual of the characteristic function at the root (CharacteristicValue.relative)")
-      .def_readonly("iterations", &R::iterations, "Muller iterations of the run that found it (0 for a root at s = 0)")
+      .def_readonly("iterations", &R::iterations, "iterations of the solve that found it: Muller's, or the bracketed solve's on the "
+                    "Wittrick-Williams path (0 for a root at s = 0)")
       .def("__repr__", [](const R& r) {
         return "Root(value=" + repr_complex(r.value) + ", residual=" + repr_double(r.residual) + ")";
       });
@@ -85,16 +108,21 @@ real_tolerance : float
   py::class_<Set>(m, "RootSet", R"doc(
 The result of `find_eigenvalues`: the roots and their certificate.
 
-The search is certified when the argument principle counts as many roots in ``|s| < radius``
-as were found; otherwise ``status`` is not ``converged`` and ``message`` says what was tried.
+The search is certified when the count named by ``certificate`` (the argument principle, or
+twice the Wittrick-Williams count of natural frequencies below ``radius``) gives as many roots
+in ``|s| < radius`` as were found; otherwise ``status`` is not ``converged`` and ``message``
+says what was tried.
 )doc")
       .def_readonly("roots", &Set::roots, "the roots (list of Root), by |s|, then by Im s (conjugates adjacent)")
       .def_readonly("status", &Set::status, "Status.converged when certified")
       .def_readonly("found_in_disc", &Set::found_in_disc, "roots found in |s| < radius")
-      .def_readonly("counted_in_disc", &Set::counted_in_disc, "roots counted there by the argument principle (None: unresolved)")
+      .def_readonly("counted_in_disc", &Set::counted_in_disc, "roots counted there by the certificate's count (None: unresolved)")
       .def_readonly("radius", &Set::radius, "radius of the counting disc (1/time)")
       .def_readonly("certified", &Set::certified, "found_in_disc == counted_in_disc")
-      .def_readonly("evaluations", &Set::evaluations, "evaluations of the characteristic function")
+      .def_readonly("certificate", &Set::certificate,
+                    "the count taken: Certificate.argument_principle or Certificate.wittrick_williams")
+      .def_readonly("evaluations", &Set::evaluations,
+                    "evaluations of the characteristic function (and sweeps of the Wittrick-Williams count)")
       .def_readonly("message", &Set::message, "what was found, or what was tried")
       .def(
           "values",
@@ -114,7 +142,7 @@ numpy.ndarray
       .def("__len__", [](const Set& s) { return s.roots.size(); })
       .def("__repr__", [](const Set& s) {
         return "RootSet(" + std::to_string(s.roots.size()) + " roots, certified=" + (s.certified ? "True" : "False") +
-               ", status=" + to_string(s.status) + ")";
+               ", certificate=" + to_string(s.certificate) + ", status=" + to_string(s.status) + ")";
       });
 
   m.def(
@@ -128,8 +156,11 @@ numpy.ndarray
       arg("chain"), arg("options") = py::none(), py::kw_only(), arg("count") = py::none(), R"doc(
 The first N eigenvalues of a chain by magnitude: the roots of det P_h(s) (eq. 8).
 
-Muller runs seeded along the imaginary and real axes (and on a polar grid if needed), with
-deflation, certified by an argument-principle count. Runs with the GIL released.
+A conservative chain (no dampers, no velocity feedback) is solved along the imaginary axis and
+certified by the Wittrick-Williams count; any other chain (or ``options.certificate =
+Certificate.argument_principle``) by Muller runs seeded along the imaginary and real axes (and
+on a polar grid if needed), with deflation, certified by an argument-principle count.
+``RootSet.certificate`` says which. Runs with the GIL released.
 
 Parameters
 ----------
@@ -149,7 +180,8 @@ RootSet
 Raises
 ------
 ValueError
-    If N < 1.
+    If N < 1, or ``options.certificate`` is ``wittrick_williams`` and the chain is not
+    conservative.
 )doc");
 }
 

@@ -169,12 +169,22 @@ class MullerOptions:
         max_step: float = 0.0,
     ) -> None: ...
 
+class Certificate(enum.Enum):
+    automatic = 0
+    argument_principle = 1
+    wittrick_williams = 2
+    @property
+    def value(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+
 class RootSearchOptions:
     count: int
     muller: MullerOptions
     max_rounds: int
     duplicate_tolerance: float
     real_tolerance: float
+    certificate: Certificate
     def __init__(
         self,
         count: int = 10,
@@ -182,6 +192,7 @@ class RootSearchOptions:
         max_rounds: int = 6,
         duplicate_tolerance: float = 1e-09,
         real_tolerance: float = 1e-10,
+        certificate: Certificate = ...,
     ) -> None: ...
 
 class Root:
@@ -205,6 +216,8 @@ class RootSet:
     def radius(self) -> float: ...
     @property
     def certified(self) -> bool: ...
+    @property
+    def certificate(self) -> Certificate: ...
     @property
     def evaluations(self) -> int: ...
     @property
