@@ -35,6 +35,8 @@ void write_roots(J& j, const RootSet<double>& roots) {
   J list = J::array();
   for (const auto& r : roots.roots) list.push_back(eigenvalue_json<J>(r.value, r.residual));
   J cert = J::object();
+  // which count certifies: "argument_principle" (the contour) or "wittrick_williams"
+  cert["method"] = to_string(roots.certificate);
   cert["found"] = roots.found_in_disc;
   cert["counted"] = roots.counted_in_disc ? J(*roots.counted_in_disc) : J(nullptr);
   cert["radius"] = number<J>(roots.radius);
