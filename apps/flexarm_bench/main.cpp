@@ -9,8 +9,10 @@
 /// the request, relative, by an eigen-solve here); and of the exact time responses (issue 14):
 /// a 10 000-point step response of the case-2 design from 50 poles and the remainder (the pole
 /// expansion and the evaluation timed separately), and the exact G(j omega) of a three-joint arm
-/// at 10 000 frequencies, as evaluations per second on one core; and the same searches of the
-/// two conservative chains by the Wittrick-Williams count (issue 13, item 1: ww_*). Each design
+/// at 10 000 frequencies, as evaluations per second on one core. The searches (search_*) run
+/// find_eigenvalues as users call it (the default certificate: the Wittrick-Williams count on
+/// these conservative chains) against the forced contour (search_*_argument_principle) in the
+/// same run, and find_natural_frequencies (ww_*; issue 13, item 1). Each design
 /// line comes with its characteristic evaluations and det-times, seeded and from scratch (issue
 /// 13, items 2 and 5).
 ///
@@ -268,7 +270,9 @@ int main(int argc, char** argv) {
   add("ww_count_fig41", sweep_ns, "ns");
   add("ww_count_to_characteristic_ratio", sweep_ns / stable_ns, "x");
 
-  // ---- eigenvalue searches, stable and plain
+  // ---- eigenvalue searches: the default (the Wittrick-Williams count on these conservative
+  // chains, RootSearchOptions::certificate = automatic) against the forced contour
+  // (argument_principle), both stable; the contour path also with the plain product.
   // "N eigenvalues" are N modes, i.e. 2N roots counted with their conjugates (the convention of
   // tests/roots/search.test.cpp); Muller stops at 1e-13 relative (MullerOptions), i.e. 1e-12.
   const Chain cantilever({Beam{1.0, 1.0, 1.0}}, Boundary::clamped, Boundary::free);
@@ -276,29 +280,62 @@ int main(int argc, char** argv) {
     std::string name;
     const Chain* chain;
     int modes;
-    std::string counted_name;  ///< the same modes by the Wittrick-Williams count (both chains are conservative)
+    std::string counted_name;  ///< find_natural_frequencies on the same modes ("": not measured)
+    bool plain;                ///< also the plain product and the replay of the contour's points
   };
-  const Search searches[] = {{"search_fig41_10", &fig41, 10, "ww_fig41_10_modes"},
-                             {"search_beam_100", &cantilever, 100, "ww_cantilever_100_modes"}};
+  const Search searches[] = {{"search_fig41_10", &fig41, 10, "ww_fig41_10_modes", true},
+                             {"search_beam_100", &cantilever, 100, "ww_cantilever_100_modes", true},
+                             {"search_beam_1000", &cantilever, 1000, "", false}};
   for (const auto& search : searches) {
     RootSearchOptions<double> options;
     options.count = 2 * search.modes;
+    RootSearchOptions<double> contour_options = options;
+    contour_options.certificate = Certificate::argument_principle;
     const Chain& chain = *search.chain;
     auto plain = [&chain](const complex& s) { return ScaledComplex<double>{plain_determinant(chain, s), 0.0}; };
 
-    RootSet<double> stable_roots, plain_roots;
+    RootSet<double> default_roots, contour_roots, plain_roots;
     // a search takes milliseconds: fewer, longer samples
     Settings search_settings = settings;
     search_settings.samples = std::max(3, settings.samples / 2);
-    const double stable_us = 1e6 * median_seconds(search_settings, [&] {
-      stable_roots = find_eigenvalues(chain, options);
-      do_not_optimize(stable_roots);
+    const double default_us = 1e6 * median_seconds(search_settings, [&] {
+      default_roots = find_eigenvalues(chain, options);
+      do_not_optimize(default_roots);
     });
+    const double contour_us = 1e6 * median_seconds(search_settings, [&] {
+      contour_roots = find_eigenvalues(chain, contour_options);
+      do_not_optimize(contour_roots);
+    });
+    double largest_difference = 0;  // default against contour roots, relative (zeros are exact on both)
+    for (std::size_t k = 0; k < std::min(default_roots.roots.size(), contour_roots.roots.size()); ++k) {
+      const complex a = default_roots.roots[k].value, b = contour_roots.roots[k].value;
+      if (b != complex(0)) largest_difference = std::max(largest_difference, std::abs(a - b) / std::abs(b));
+    }
+    const double found = static_cast<double>(default_roots.roots.size());
+    const double evaluations = static_cast<double>(default_roots.evaluations);
+    const double contour_evaluations = static_cast<double>(contour_roots.evaluations);
+    const std::string ap = search.name + "_argument_principle";
+    add(search.name, default_us, "us");
+    add(search.name + "_certified", default_roots.certified ? 1 : 0, "bool");
+    add(search.name + "_wittrick_williams", default_roots.certificate == Certificate::wittrick_williams ? 1 : 0, "bool");
+    add(search.name + "_evaluations", evaluations, "evaluations");
+    add(search.name + "_evaluations_per_root", evaluations / std::max(found, 1.0), "evaluations/root");
+    add(search.name + "_det_times", 1e3 * default_us / stable_ns, "det-times");
+    add(ap, contour_us, "us");
+    add(ap + "_certified", contour_roots.certified ? 1 : 0, "bool");
+    add(ap + "_evaluations", contour_evaluations, "evaluations");
+    add(ap + "_evaluations_per_root",
+        contour_evaluations / std::max(static_cast<double>(contour_roots.roots.size()), 1.0), "evaluations/root");
+    add(ap + "_det_times", 1e3 * contour_us / stable_ns, "det-times");
+    add(search.name + "_to_argument_principle_time", default_us / contour_us, "x");
+    add(search.name + "_to_argument_principle_evaluations", evaluations / std::max(contour_evaluations, 1.0), "x");
+    add(search.name + "_largest_difference", largest_difference, "relative");
+    if (!search.plain) continue;
     const double plain_us = 1e6 * median_seconds(search_settings, [&] {
       plain_roots = find_eigenvalues_of(chain, plain, options);
       do_not_optimize(plain_roots);
     });
-    // where the search spends its time: replay the points it evaluates
+    // where the contour path spends its time: replay the points it evaluates
     std::vector<complex> evaluated;
     const auto replayed = find_eigenvalues_of(
         chain,
@@ -306,7 +343,7 @@ int main(int argc, char** argv) {
           evaluated.push_back(s);
           return characteristic_value(chain, s);
         },
-        options);
+        contour_options);
     int on_contour = 0, series = 0;
     for (const complex& s : evaluated) {
       if (std::abs(std::abs(s) - replayed.radius) <= 1e-9 * replayed.radius) ++on_contour;
@@ -323,27 +360,23 @@ int main(int argc, char** argv) {
         do_not_optimize(v);
       }
     });
-    const double found = static_cast<double>(stable_roots.roots.size());
-    const double evaluations = static_cast<double>(stable_roots.evaluations);
-    add(search.name, stable_us, "us");
-    add(search.name + "_certified", stable_roots.certified ? 1 : 0, "bool");
-    add(search.name + "_evaluations", evaluations, "evaluations");
-    add(search.name + "_evaluations_per_root", evaluations / std::max(found, 1.0), "evaluations/root");
-    add(search.name + "_contour_evaluations", on_contour, "evaluations");
-    add(search.name + "_series_branch_evaluations", series, "evaluations");
-    add(search.name + "_characteristic_time", evaluating_us, "us");
-    add(search.name + "_characteristic_share", 100.0 * evaluating_us / stable_us, "%");
-    // the same modes without a contour (roots/wittrick_williams.hpp): bracketed by the count,
-    // solved on the axis; evaluations = count sweeps + characteristic evaluations
+    add(ap + "_contour_evaluations", on_contour, "evaluations");
+    add(ap + "_series_branch_evaluations", series, "evaluations");
+    add(ap + "_characteristic_time", evaluating_us, "us");
+    add(ap + "_characteristic_share", 100.0 * evaluating_us / contour_us, "%");
+    // the same modes by find_natural_frequencies (roots/wittrick_williams.hpp), the count's own
+    // API: bracketed by the count, solved on the axis; evaluations = count sweeps + characteristic
+    // evaluations (the default search above adds the check of D(0), one more frequency for the
+    // radius between the N-th root and the next, and the count there)
     NaturalFrequencySet<double> counted;
     const double counted_us = 1e6 * median_seconds(search_settings, [&] {
       counted = find_natural_frequencies(chain, search.modes);
       do_not_optimize(counted);
     });
-    double largest_difference = 0;  // against the contour-certified roots, relative
-    for (std::size_t k = 0; k < std::min(counted.roots.roots.size(), stable_roots.roots.size()); ++k) {
-      const complex a = counted.roots.roots[k].value, b = stable_roots.roots[k].value;
-      if (b != complex(0)) largest_difference = std::max(largest_difference, std::abs(a - b) / std::abs(b));
+    double counted_difference = 0;  // against the contour-certified roots, relative
+    for (std::size_t k = 0; k < std::min(counted.roots.roots.size(), contour_roots.roots.size()); ++k) {
+      const complex a = counted.roots.roots[k].value, b = contour_roots.roots[k].value;
+      if (b != complex(0)) counted_difference = std::max(counted_difference, std::abs(a - b) / std::abs(b));
     }
     const double counted_evaluations = static_cast<double>(counted.roots.evaluations);
     add(search.counted_name, counted_us, "us");
@@ -353,13 +386,14 @@ int main(int argc, char** argv) {
     add(search.counted_name + "_characteristic_evaluations", counted.characteristic_evaluations, "evaluations");
     add(search.counted_name + "_evaluations_per_root",
         counted_evaluations / std::max(static_cast<double>(counted.roots.roots.size()), 1.0), "evaluations/root");
-    add(search.counted_name + "_to_search_ratio", counted_us / stable_us, "x");
-    add(search.counted_name + "_largest_difference", largest_difference, "relative");
+    add(search.counted_name + "_to_argument_principle_ratio", counted_us / contour_us, "x");
+    add(search.counted_name + "_largest_difference", counted_difference, "relative");
+    // the plain product on the contour path: against the stable contour path (the same algorithm)
     add(search.name + "_plain", plain_us, "us");
     add(search.name + "_plain_certified", plain_roots.certified ? 1 : 0, "bool");
-    add(search.name + "_stable_to_plain_ratio", stable_us / plain_us, "x");
+    add(search.name + "_stable_to_plain_ratio", contour_us / plain_us, "x");
     add(search.name + "_plain_roots_found", static_cast<double>(plain_roots.roots.size()), "roots");
-    add(search.name + "_plain_roots_within_1e-10", agreeing_roots(plain_roots, stable_roots, 1e-10), "roots");
+    add(search.name + "_plain_roots_within_1e-10", agreeing_roots(plain_roots, contour_roots, 1e-10), "roots");
   }
 
   // ---- G(s) of the Fig. 4-1 arm over 10 000 points s = j omega, omega log-spaced in [0.01, 1000]
