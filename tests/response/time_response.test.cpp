@@ -620,9 +620,12 @@ TEST_CASE("time response: bad input is refused naming the field", "[time_respons
   bad = options;
   bad.samples = 3;
   CHECK_THROWS_WITH(pole_expansion(plant, bad), Catch::StartsWith("samples"));
-  // a failed expansion (the search cannot certify a chain whose only roots are at s = 0) is
-  // reported, and a response from it refused
-  const auto free_body = pole_expansion(oscillator<double>(0, 0, 2), options);
+  // a failed expansion (the contour search cannot certify a chain whose only roots are at
+  // s = 0; the default, the Wittrick-Williams count, certifies this conservative one, so the
+  // contour is forced) is reported, and a response from it refused
+  PoleExpansionOptions<double> contour = options;
+  contour.search.certificate = Certificate::argument_principle;
+  const auto free_body = pole_expansion(oscillator<double>(0, 0, 2), contour);
   CHECK(free_body.status == Status::failed);
   CHECK_THROWS_WITH(time_response(free_body, step_input(0, 1.0), {1.0}), Catch::StartsWith("expansion"));
   // a rigid-body plant has no static equilibrium to release from
