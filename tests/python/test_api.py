@@ -220,7 +220,10 @@ def gil_calls() -> dict[str, Callable[[], object]]:
     sizing = fa.SizingProblem(fa.Arm(1.4, 10.0, fa.material_by_name("steel")), servo_bandwidth=2 * np.pi * 10.0)
     return {
         "design": lambda: fa.design(spec.chain, spec.sensors, spec.actuators, design_spec),
-        "find_eigenvalues": lambda: fa.find_eigenvalues(beam, count=3000),
+        # the contour forced: on this conservative beam the default count takes only ~3 ms
+        "find_eigenvalues": lambda: fa.find_eigenvalues(
+            beam, fa.RootSearchOptions(count=3000, certificate=fa.Certificate.argument_principle)
+        ),
         "place_poles": lambda: fa.place_poles(a, b, poles),
         "mode_shape": lambda: fa.mode_shape(chain, lam, points_per_beam=40_000),
         "sizing_sweep": lambda: fa.sizing_sweep(sizing, [0.6, 0.8, 1.0, 1.2, 1.4], [1.0, 2.0, 5.0, 10.0, 20.0]),
