@@ -913,6 +913,63 @@ class MullerOptions:
     @relative_tolerance.setter
     def relative_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class Certificate:
+    """
+    How a root set is proved complete: asked in `RootSearchOptions.certificate`, reported in
+    `RootSet.certificate` (docs/wittrick_williams.md).
+    
+    - ``automatic`` (options only): the Wittrick-Williams count for a conservative chain (no
+      dampers, no velocity feedback), else the argument principle.
+    - ``argument_principle``: the winding of D(s) on ``|s| = radius`` (any chain).
+    - ``wittrick_williams``: the count of natural frequencies below ``radius`` (conservative chains).
+    
+    
+    Members:
+    
+      automatic : the count where it applies, else the contour
+    
+      argument_principle : the argument principle's contour
+    
+      wittrick_williams : the Wittrick-Williams count
+    """
+    __members__: typing.ClassVar[dict[str, Certificate]]
+    argument_principle: typing.ClassVar[Certificate]
+    automatic: typing.ClassVar[Certificate]
+    wittrick_williams: typing.ClassVar[Certificate]
+    @typing.overload
+    def __eq__(self, other: Certificate) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Certificate) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class RootSearchOptions:
     """
     Options of `find_eigenvalues`.
@@ -930,8 +987,20 @@ class RootSearchOptions:
         Roots closer than this relative distance are one root (dimensionless).
     real_tolerance : float
         A root with ``|Im s| <= real_tolerance * |s|`` is taken as real (dimensionless).
+    certificate : Certificate
+        Which count certifies the roots: ``automatic`` (the Wittrick-Williams count on a
+        conservative chain, else the argument principle), or either one forced
+        (``wittrick_williams`` on a chain that is not conservative raises ValueError).
     """
-    def __init__(self, count: typing.SupportsInt | typing.SupportsIndex = 10, muller: MullerOptions = ..., max_rounds: typing.SupportsInt | typing.SupportsIndex = 6, duplicate_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, real_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10) -> None:
+    def __init__(self, count: typing.SupportsInt | typing.SupportsIndex = 10, muller: MullerOptions = ..., max_rounds: typing.SupportsInt | typing.SupportsIndex = 6, duplicate_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, real_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, certificate: Certificate = Certificate.automatic) -> None:
+        ...
+    @property
+    def certificate(self) -> Certificate:
+        """
+        which count certifies the roots (Certificate)
+        """
+    @certificate.setter
+    def certificate(self, arg0: Certificate) -> None:
         ...
     @property
     def count(self) -> int:
@@ -982,7 +1051,7 @@ class Root:
     @property
     def iterations(self) -> int:
         """
-        Muller iterations of the run that found it (0 for a root at s = 0)
+        iterations of the solve that found it: Muller's, or the bracketed solve's on the Wittrick-Williams path (0 for a root at s = 0)
         """
     @property
     def residual(self) -> float:
@@ -998,8 +1067,10 @@ class RootSet:
     """
     The result of `find_eigenvalues`: the roots and their certificate.
     
-    The search is certified when the argument principle counts as many roots in ``|s| < radius``
-    as were found; otherwise ``status`` is not ``converged`` and ``message`` says what was tried.
+    The search is certified when the count named by ``certificate`` (the argument principle, or
+    twice the Wittrick-Williams count of natural frequencies below ``radius``) gives as many roots
+    in ``|s| < radius`` as were found; otherwise ``status`` is not ``converged`` and ``message``
+    says what was tried.
     """
     def __len__(self) -> int:
         ...
@@ -1015,6 +1086,11 @@ class RootSet:
             1-D complex, in the order of ``roots`` (1/time).
         """
     @property
+    def certificate(self) -> Certificate:
+        """
+        the count taken: Certificate.argument_principle or Certificate.wittrick_williams
+        """
+    @property
     def certified(self) -> bool:
         """
         found_in_disc == counted_in_disc
@@ -1022,12 +1098,12 @@ class RootSet:
     @property
     def counted_in_disc(self) -> int | None:
         """
-        roots counted there by the argument principle (None: unresolved)
+        roots counted there by the certificate's count (None: unresolved)
         """
     @property
     def evaluations(self) -> int:
         """
-        evaluations of the characteristic function
+        evaluations of the characteristic function (and sweeps of the Wittrick-Williams count)
         """
     @property
     def found_in_disc(self) -> int:
@@ -4588,8 +4664,11 @@ def find_eigenvalues(chain: Chain, options: RootSearchOptions | None = None, *, 
     """
     The first N eigenvalues of a chain by magnitude: the roots of det P_h(s) (eq. 8).
     
-    Muller runs seeded along the imaginary and real axes (and on a polar grid if needed), with
-    deflation, certified by an argument-principle count. Runs with the GIL released.
+    A conservative chain (no dampers, no velocity feedback) is solved along the imaginary axis and
+    certified by the Wittrick-Williams count; any other chain (or ``options.certificate =
+    Certificate.argument_principle``) by Muller runs seeded along the imaginary and real axes (and
+    on a polar grid if needed), with deflation, certified by an argument-principle count.
+    ``RootSet.certificate`` says which. Runs with the GIL released.
     
     Parameters
     ----------
@@ -4609,7 +4688,8 @@ def find_eigenvalues(chain: Chain, options: RootSearchOptions | None = None, *, 
     Raises
     ------
     ValueError
-        If N < 1.
+        If N < 1, or ``options.certificate`` is ``wittrick_williams`` and the chain is not
+        conservative.
     """
 @typing.overload
 def find_eigenvalues(plant: Plant, options: RootSearchOptions | None = None, *, count: typing.SupportsInt | typing.SupportsIndex | None = None) -> RootSet:
