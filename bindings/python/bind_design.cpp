@@ -355,7 +355,7 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
                     "whether the closed-loop eigenvalue list is certified (RootSet.certified)")
       .def_readonly("higher_modes_found", &Result::higher_modes_found, "closed-loop roots found in the counting disc")
       .def_readonly("higher_modes_counted", &Result::higher_modes_counted,
-                    "closed-loop roots counted there by the argument principle (-1: unresolved)")
+                    "closed-loop roots counted there (RootSet.counted_in_disc; None: unresolved)")
       .def_readonly("dominant_placed", &Result::dominant_placed,
                     "the targets are met and no other root dominates them (sec. 4.3.3)")
       .def_readonly("warnings", &Result::warnings, "list of str")

@@ -194,11 +194,11 @@ bisections : int
       .def_readonly("scans", &Result::scans, "list of RobustnessScan")
       .def_readonly("all_met", &Result::all_met, "met at the nominal point and at every grid point")
       .def_readonly("worst_damping_ratio", &Result::worst_damping_ratio, "over every point (dimensionless)")
-      .def_readonly("worst_damping_scan", &Result::worst_damping_scan, "its scan (-1: the nominal point)")
-      .def_readonly("worst_damping_point", &Result::worst_damping_point, "its point in the scan (-1: nominal)")
+      .def_readonly("worst_damping_scan", &Result::worst_damping_scan, "its scan (None: the nominal point)")
+      .def_readonly("worst_damping_point", &Result::worst_damping_point, "its point in the scan (None: nominal)")
       .def_readonly("smallest_decay_rate", &Result::smallest_decay_rate, "over every point (1/time)")
-      .def_readonly("smallest_decay_scan", &Result::smallest_decay_scan, "its scan (-1: the nominal point)")
-      .def_readonly("smallest_decay_point", &Result::smallest_decay_point, "its point in the scan (-1: nominal)");
+      .def_readonly("smallest_decay_scan", &Result::smallest_decay_scan, "its scan (None: the nominal point)")
+      .def_readonly("smallest_decay_point", &Result::smallest_decay_point, "its point in the scan (None: nominal)");
 
   py::class_<RobustnessStudy>(m, "RobustnessStudy", "A spec with its \"robustness\" object.")
       .def_readonly("spec", &RobustnessStudy::spec, "ArmSpec")

@@ -191,7 +191,8 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   }
   j["higher_modes"] = modes;
   j["higher_modes_certificate"] = {{"found", result.higher_modes_found},
-                                   {"counted", result.higher_modes_counted},
+                                   {"counted", result.higher_modes_counted ? nlohmann::ordered_json(*result.higher_modes_counted)
+                                                                           : nlohmann::ordered_json(nullptr)},
                                    {"certified", result.higher_modes_certified}};
   j["dominant_placed"] = result.dominant_placed;
   j["verdict"] = verdict_json(result.verdict);

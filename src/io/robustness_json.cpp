@@ -166,7 +166,7 @@ J check_json(const ClosedLoopCheck<double>& c) {
     poles.push_back(e);
   }
   j["poles"] = poles;
-  j["certificate"] = {{"found", v.found}, {"counted", v.counted}, {"certified", v.certified}};
+  j["certificate"] = {{"found", v.found}, {"counted", v.counted ? J(*v.counted) : J(nullptr)}, {"certified", v.certified}};
   j["failures"] = v.failures;
   return j;
 }
@@ -210,17 +210,17 @@ void robustness_report(J& j, const RobustnessResult<double>& result, const std::
   j["target_tolerance"] = result.verdict_options.tolerance;
   j["stability_margin"] = result.verdict_options.stability_margin;
   j["light_damping"] = result.verdict_options.light_damping;
-  const auto where = [&result](int scan, int point) {
+  const auto where = [&result](std::optional<int> scan, std::optional<int> point) {
     J w;
-    if (scan < 0) {
+    if (!scan || !point) {  // the nominal point
       w["scan"] = nullptr;
       w["point"] = nullptr;
       w["values"] = J::array();
     } else {
-      const auto& s = result.scans[static_cast<std::size_t>(scan)];
+      const auto& s = result.scans[static_cast<std::size_t>(*scan)];
       w["scan"] = s.name;
-      w["point"] = point;
-      w["values"] = values_json(s.points[static_cast<std::size_t>(point)].values);
+      w["point"] = *point;
+      w["values"] = values_json(s.points[static_cast<std::size_t>(*point)].values);
     }
     return w;
   };

@@ -372,7 +372,8 @@ class SweepRecord:
     ``ok`` is False when the point raised (``error`` holds ``"Type: message"``); the other fields
     then keep their defaults. ``specification_met`` and the verdict flags are None for analyze.
     ``poles`` are the roots found (by |s|), ``damping`` their damping ratios, ``dominant`` the
-    roots nearest the targets (check and design).
+    roots nearest the targets (check and design). ``counted`` is -1 where the library's count
+    is None (unresolved), so that the records' counts form an integer array.
     """
 
     index: int
@@ -427,6 +428,11 @@ def _summary(poles: Sequence[complex]) -> tuple[tuple[float, ...], float, float]
     return damping, worst, decay
 
 
+def _count(counted: int | None) -> int:
+    """A root count for the records' integer arrays: -1 where the count was unresolved (None)."""
+    return -1 if counted is None else int(counted)
+
+
 def _verdict_fields(v: Any) -> dict[str, Any]:
     return {
         "specification_met": bool(v.specification_met),
@@ -455,7 +461,7 @@ def _run_point(
             roots = _core.analyze(spec, options).roots
             poles = tuple(complex(r.value) for r in roots.roots)
             fields.update(status=str(roots.status), certified=bool(roots.certified), found=roots.found_in_disc,
-                          counted=roots.counted_in_disc)
+                          counted=_count(roots.counted_in_disc))
         elif study.kind == "check":
             d = spec.design
             count = study.count if study.count is not None else d.checked_root_count()
@@ -465,7 +471,7 @@ def _run_point(
             poles = tuple(complex(r.value) for r in roots.roots)
             joint = spec.chain.joint(spec.actuators[0].element) if spec.actuators else None
             fields.update(status=str(roots.status), certified=bool(roots.certified), found=roots.found_in_disc,
-                          counted=roots.counted_in_disc, dominant=tuple(complex(z) for z in check.dominant),
+                          counted=_count(roots.counted_in_disc), dominant=tuple(complex(z) for z in check.dominant),
                           **_verdict_fields(check.verdict))
             if joint is not None:
                 fields.update(position_gain=float(joint.position_gain), velocity_gain=float(joint.velocity_gain))
@@ -474,7 +480,7 @@ def _run_point(
             poles = tuple(complex(m.eigenvalue) for m in result.verdict.modes)
             targets = [complex(t) for t in result.targets]
             fields.update(status=str(result.status), certified=bool(result.higher_modes_certified),
-                          found=result.higher_modes_found, counted=result.higher_modes_counted,
+                          found=result.higher_modes_found, counted=_count(result.higher_modes_counted),
                           dominant=_track(poles, targets), position_gain=float(result.position_gain),
                           velocity_gain=float(result.velocity_gain), iterations=len(result.iterations) - 1,
                           **_verdict_fields(result.verdict))

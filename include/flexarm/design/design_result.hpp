@@ -91,7 +91,8 @@ struct DesignResult {
   std::vector<ModeCheck<Scalar>> higher_modes;      ///< every closed-loop eigenvalue the verdict examined (checked_root_count), classified
   /// The certificate of the closed-loop eigenvalue list (RootSet::certified and its counts).
   bool higher_modes_certified = false;
-  int higher_modes_found = 0, higher_modes_counted = -1;
+  int higher_modes_found = 0;
+  std::optional<int> higher_modes_counted;  ///< nothing when the count was unresolved
   bool dominant_placed = false;  ///< the targets are met and no other root dominates them ((a) and (c))
   std::vector<std::string> warnings;
   /// The chain with the final gains folded into its joints (closed_loop_plant's chain; the

@@ -15,6 +15,7 @@
 /// targets" over a range means "within a stated relative distance" (e.g. 5 %).
 #pragma once
 
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -116,11 +117,11 @@ struct RobustnessResult {
   std::vector<RobustnessScan<Scalar>> scans;
   bool all_met = false;                         ///< met at the nominal point and every grid point
   /// Over the nominal point and every grid point, with where it occurs (scan index, point index;
-  /// -1, -1 for the nominal point).
+  /// nothing for the nominal point).
   Scalar worst_damping_ratio = std::numeric_limits<Scalar>::quiet_NaN();
-  int worst_damping_scan = -1, worst_damping_point = -1;
+  std::optional<int> worst_damping_scan, worst_damping_point;
   Scalar smallest_decay_rate = std::numeric_limits<Scalar>::quiet_NaN();
-  int smallest_decay_scan = -1, smallest_decay_point = -1;
+  std::optional<int> smallest_decay_scan, smallest_decay_point;
 };
 
 namespace detail {

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ struct DesignVerdict {
   bool stable = false;             ///< (b), over the certified roots
   bool targets_dominant = false;   ///< (c)
   int found = 0;                   ///< roots found in the certificate's disc (RootSet::found_in_disc)
-  int counted = -1;                ///< roots counted there by the argument principle (-1: unresolved)
+  std::optional<int> counted;      ///< roots counted there (RootSet::counted_in_disc; nothing: unresolved)
   std::vector<ModeCheck<Scalar>> modes;  ///< every root of the list, classified
   std::vector<std::string> failures;     ///< one line per failed condition, naming the root
   std::vector<std::string> warnings;     ///< lightly damped roots, one per pair
@@ -84,7 +85,7 @@ DesignVerdict<Scalar> judge_closed_loop(const RootSet<Scalar>& roots, const std:
   DesignVerdict<Scalar> v;
   v.certified = roots.certified;
   v.found = roots.found_in_disc;
-  v.counted = roots.counted_in_disc.value_or(-1);
+  v.counted = roots.counted_in_disc;
   Scalar slowest_decay = std::numeric_limits<Scalar>::infinity(), highest = 0;
   for (const auto& t : targets) {
     slowest_decay = std::min(slowest_decay, -t.real());

@@ -57,6 +57,13 @@ struct Tolerances {
   /// 2^724 from either end).
   static constexpr int rescale_exponent() { return limits::max_exponent * 75 / 256; }
 
+  /// margin: a Muller run from a neighbouring chain's root (RootSearchOptions::seeds) starts
+  /// with points seed_step * |seed| apart and may go seed_reach * |seed| from the seed: a root
+  /// moves a small fraction of its size between neighbours, and a quarter keeps the run from
+  /// jumping to the next root (the roots are further apart than that above the first).
+  static constexpr Scalar seed_step() { return Scalar(1e-3); }
+  static constexpr Scalar seed_reach() { return Scalar(0.25); }
+
   // --- Muller (roots/muller.hpp) -----------------------------------------------------------
 
   /// accuracy: once a step is below noise_floor * |s|, a step that fails to shrink means the

@@ -218,7 +218,7 @@ class EigenvalueSearch {
       if (seed.imag() < Scalar(0) || seed == C(0)) continue;  // the conjugate's run finds it; zeros are deflated
       const Scalar size = std::max(abs(seed), omega1_ * Tol::origin_scale());
       // a neighbour's root moves a small fraction of its size: start close, reach a quarter
-      run_from(seed, seed.imag() > Scalar(0) ? C(0, 1) : C(1, 0), size * Scalar(1e-3), size / Scalar(4));
+      run_from(seed, seed.imag() > Scalar(0) ? C(0, 1) : C(1, 0), size * Tol::seed_step(), size * Tol::seed_reach());
     }
     const std::vector<Root<Scalar>> all = with_conjugates(found_, zero_multiplicity_);
     if (static_cast<int>(all.size()) < options_.count) return false;
