@@ -2708,9 +2708,9 @@ class DesignResult:
         whether the closed-loop eigenvalue list is certified (RootSet.certified)
         """
     @property
-    def higher_modes_counted(self) -> int:
+    def higher_modes_counted(self) -> int | None:
         """
-        closed-loop roots counted there by the argument principle (-1: unresolved)
+        closed-loop roots counted there (RootSet.counted_in_disc; None: unresolved)
         """
     @property
     def higher_modes_found(self) -> int:
@@ -4179,9 +4179,9 @@ class RobustnessResult:
         list of RobustnessScan
         """
     @property
-    def smallest_decay_point(self) -> int:
+    def smallest_decay_point(self) -> int | None:
         """
-        its point in the scan (-1: nominal)
+        its point in the scan (None: nominal)
         """
     @property
     def smallest_decay_rate(self) -> float:
@@ -4189,9 +4189,9 @@ class RobustnessResult:
         over every point (1/time)
         """
     @property
-    def smallest_decay_scan(self) -> int:
+    def smallest_decay_scan(self) -> int | None:
         """
-        its scan (-1: the nominal point)
+        its scan (None: the nominal point)
         """
     @property
     def targets(self) -> numpy.typing.NDArray[numpy.complex128]:
@@ -4209,9 +4209,9 @@ class RobustnessResult:
         VerdictOptions used (tolerance = target_tolerance)
         """
     @property
-    def worst_damping_point(self) -> int:
+    def worst_damping_point(self) -> int | None:
         """
-        its point in the scan (-1: nominal)
+        its point in the scan (None: nominal)
         """
     @property
     def worst_damping_ratio(self) -> float:
@@ -4219,9 +4219,9 @@ class RobustnessResult:
         over every point (dimensionless)
         """
     @property
-    def worst_damping_scan(self) -> int:
+    def worst_damping_scan(self) -> int | None:
         """
-        its scan (-1: the nominal point)
+        its scan (None: the nominal point)
         """
 class RobustnessStudy:
     """
