@@ -8,8 +8,8 @@ pybind11-stubgen from the installed pyflexarm._core (issue 10, item 10: generate
 Run it with the interpreter that has the built extension (after `pip install .`): the stubs
 describe the module as compiled, docstrings included. tests/python/test_stubs.py runs the check
 and mypy's stubtest on the result. The output depends on the versions of pybind11 (which writes
-the signatures) and pybind11-stubgen; scripts/setup.sh pins both (PINNED below) so that every
-machine generates the same file.
+the signatures) and pybind11-stubgen; scripts/setup.sh installs the versions PINNED below (it
+reads them with --pins) so that every machine generates the same file.
 """
 
 from __future__ import annotations
@@ -69,7 +69,11 @@ def generate() -> str:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--check", action="store_true", help="compare with the committed stubs instead of writing them")
+    parser.add_argument("--pins", action="store_true", help="print the pinned requirements (for scripts/setup.sh) and exit")
     args = parser.parse_args()
+    if args.pins:
+        print(" ".join(f"{name}=={version}" for name, version in PINNED.items()))
+        return 0
     wrong = {n: metadata.version(n) for n, v in PINNED.items() if metadata.version(n) != v}
     if wrong:
         print(f"generate_stubs: needs {PINNED}, found {wrong} (scripts/setup.sh installs the pinned versions)",

@@ -58,9 +58,10 @@ for m in numpy scipy pytest scikit_build_core matplotlib control mypy dask distr
   "$PY" -c "import $m" 2>/dev/null || pymissing+=("${m//_/-}")
 done
 # pinned: pybind11 writes the extension's signatures and pybind11-stubgen the stubs made from
-# them, so the generated _core.pyi is the same on every machine only with these versions (the
-# pins of scripts/generate_stubs.py, which tests/python/test_stubs.py runs in its --check mode)
-for pin in pybind11==3.1.0 pybind11-stubgen==3.0.0; do
+# them, so the generated _core.pyi is the same on every machine only with the versions that
+# scripts/generate_stubs.py names (tests/python/test_stubs.py runs it in its --check mode)
+pins=$("$PY" scripts/generate_stubs.py --pins)  # (set -e: a failure here stops the setup)
+for pin in $pins; do
   "$PY" -c "import importlib.metadata as m, sys; sys.exit(m.version('${pin%%==*}') != '${pin##*==}')" 2>/dev/null ||
     pymissing+=("$pin")
 done
