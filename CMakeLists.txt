@@ -15,6 +15,7 @@ option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 option(FLEXARM_BUILD_LIBRARY "Build libflexarm (flexarm::flexarm, flexarm::shared); OFF: flexarm::flexarm is header-only" ON)
 option(FLEXARM_LIBRARY_PCH "Precompiled extern-template header for flexarm's own targets (apps, bindings, flexarm::io)" ON)
 set(FLEXARM_SANITIZE "" CACHE STRING "Sanitizers for flexarm's own targets, e.g. address,undefined")
+set(FLEXARM_SANITIZE_EXCLUDE "" CACHE STRING "Checks left out of FLEXARM_SANITIZE (-fno-sanitize=...), e.g. alignment,null,pointer-overflow")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

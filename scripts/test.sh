@@ -6,7 +6,8 @@
 #   3. the Python package (pip install . into the virtual environment build/venv), its pytest
 #      suite (a skipped test fails the stage: FLEXARM_ALLOW_SKIPS, see tests/python/conftest.py),
 #      which runs mypy's stubtest on the extension's stubs (tests/python/test_stubs.py);
-#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1;
+#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1,
+#      UBSan without its alignment, null and pointer-overflow checks: see build_sanitize;
 #      every test but the find_package consumer, which builds its own project, and the design
 #      loop in long double, tests/design/long_double.test.cpp, whose templates the other design
 #      tests run for double there: FLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF, see tests/CMakeLists.txt);
@@ -88,8 +89,18 @@ build_sanitize() {
   # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan.
   # Without the long-double design test (its templates run for double here; the release stage
   # compiles and runs it): its longest test file, about 250 s of CPU of some 1600.
+  # Three of UBSan's checks are left out: alignment, null and pointer-overflow instrument every
+  # pointer use and cost 38 % of the compile time (one test file: 89 s of CPU with them, 55 s
+  # without, in the tenth session). What they would see is still caught: a null or misaligned
+  # dereference faults, and ASan reports the fault with its stack; an access through an
+  # overflowed pointer is outside every object, which ASan checks. Lost: a null reference bound
+  # or a member called on null without an access, misaligned scalar accesses (harmless on x86).
+  # Every other UBSan check stays (integer overflow, shifts, float-cast-overflow, bounds, enum,
+  # bool, return, unreachable, ...), and ASan's use-after-scope, which catches Eigen expressions
+  # that outlive their temporaries, although dropping it would save another third.
   cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined -DFLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF &&
+    -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined \
+    -DFLEXARM_SANITIZE_EXCLUDE=alignment,null,pointer-overflow -DFLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF &&
     cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design
 }
 build_fuzz() {
