@@ -11,7 +11,8 @@
 #      every test but the find_package consumer, which builds its own project, and the design
 #      loop in long double, tests/design/long_double.test.cpp, whose templates the other design
 #      tests run for double there: FLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF, see tests/CMakeLists.txt);
-#   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS, default 60) on the spec parser and
+#   5. a bounded libFuzzer run (Clang; FLEXARM_FUZZ_SECONDS of fuzzing, default 60, on all the
+#      cores) on the spec parser and
 #      the analysis, seeded from examples/specs and tests/data/bad (header-only: no libflexarm);
 #   6. Debian's own /usr/bin/python3 first on the PATH (PEP 668, EXTERNALLY-MANAGED): setup.sh
 #      into a second venv (run in the background from the start: it is mostly downloads), the
@@ -174,13 +175,18 @@ if wants sanitize; then
 fi
 
 if wants fuzz; then
-  stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s; build started in the background)"
+  stage "fuzz: libFuzzer on the spec parser and analysis (${FLEXARM_FUZZ_SECONDS:-60} s over $jobs workers; build started in the background)"
   background_done 2 build/fuzz-build.log
   corpus=build/fuzz/corpus
   rm -rf "$corpus" && mkdir -p "$corpus"
   cp examples/specs/*.json tests/data/bad/* "$corpus"/ 2>/dev/null || true
-  build/fuzz/tests/fuzz/fuzz_spec "$corpus" -max_total_time="${FLEXARM_FUZZ_SECONDS:-60}" -timeout=20 \
-    -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 2>&1 | tail -n 12
+  # libFuzzer's fork mode, one worker per job sharing the corpus: FLEXARM_FUZZ_SECONDS of fuzzing
+  # in all, in that time divided by the jobs. Like a single-process run it stops with a non-zero
+  # status on the first crash, timeout or out-of-memory (fork mode ignores the last two unless told)
+  fuzz_seconds=${FLEXARM_FUZZ_SECONDS:-60}
+  build/fuzz/tests/fuzz/fuzz_spec "$corpus" -fork="$jobs" -ignore_timeouts=0 -ignore_ooms=0 \
+    -max_total_time=$(( (fuzz_seconds + jobs - 1) / jobs )) -timeout=20 -rss_limit_mb=4096 -max_len=65536 \
+    -print_final_stats=1 2>&1 | grep -v "NEW_FUNC" | tail -n 12
 fi
 
 if [ -n "$debian_pid" ]; then
