@@ -23,7 +23,7 @@ if(NOT pybind11_FOUND)
   find_package(pybind11 2.10 CONFIG REQUIRED PATHS "${FLEXARM_PYBIND11_DIR}" NO_DEFAULT_PATH)
 endif()
 
-# one bind_<area>.cpp per area of the library, so that -j2 compiles them in parallel
+# one bind_<area>.cpp per area of the library, compiled in two unity groups (below)
 pybind11_add_module(_core MODULE
   module.cpp
   bind_core.cpp
@@ -46,6 +46,19 @@ flexarm_project_warnings(_core)
 # from libflexarm instead of instantiating them again (their compile time was ~560 s of CPU);
 # pybind11 first in the precompiled header, as in bindings.hpp (Python.h before the standard headers)
 flexarm_use_library(_core <pybind11/pybind11.h> <pybind11/complex.h> <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/stl.h>)
+# Two unity groups of about equal compile time, so that -j2 keeps both cores busy: the files
+# instantiate many of the same pybind11 casters and class templates (Eigen matrices, complex
+# vectors, the result structs), and one translation unit per group does that once. Measured in
+# the tenth session: the thirteen bind_<area>.cpp files one by one 219 s of CPU, as one unity
+# file 113 s. FLEXARM_PYTHON_UNITY=OFF compiles them one by one (to find a clash of names).
+option(FLEXARM_PYTHON_UNITY "Compile the bindings in two unity groups" ON)
+if(FLEXARM_PYTHON_UNITY)
+  set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(bind_io.cpp bind_modes.cpp bind_response.cpp bind_robustness.cpp bind_core.cpp
+                              bind_control.cpp module.cpp PROPERTIES UNITY_GROUP bindings_a)
+  set_source_files_properties(bind_design.cpp bind_sizing.cpp bind_modal.cpp bind_time_response.cpp
+                              bind_elements.cpp bind_roots.cpp bind_chain.cpp PROPERTIES UNITY_GROUP bindings_b)
+endif()
 
 # The wheel holds the package (bindings/python/pyflexarm, see pyproject.toml) and this module
 # next to its __init__.py; the component keeps the C++ headers and libraries out of the wheel.
