@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Every internal threshold of the algorithms, named once: the root search, the counting,
-/// the modal fit, the mode shapes, the pole placement, the design loop and the sizing.
+/// \brief Every internal threshold of the algorithms, named once: the root search, the counting
+/// (argument principle and Wittrick-Williams), the time response's pole expansion, the modal fit
+/// and its residues, the mode shapes, the pole placement, the design loop and the sizing.
 ///
 /// Each entry says what kind of number it is:
 ///  - **margin**: a safety margin, far from where the decision it guards could go wrong; any
@@ -76,6 +77,35 @@ struct Tolerances {
   /// most pi/4 a resolved contour is within rounding (1e-12 turns) of one.
   static constexpr Scalar winding_integrality() { return Scalar(0.1); }
 
+  // --- the Wittrick-Williams count (roots/wittrick_williams.hpp) ---------------------------
+
+  /// margin: the kinematic constraint matrix of the rigid-body motions (unit coefficients and
+  /// positions divided by the chain's length) has a pivot below this relative to its largest:
+  /// two supports closer than about 1e-9 of the chain's length are one support.
+  static constexpr Scalar count_rigid_rank() { return Scalar(1e-9); }
+  /// margin: on a chain with rigid-body motions the count is refused below this times omega1
+  /// (the search's frequency scale, mode_count_frequency(g, 1/2)): the negative pivot of a
+  /// rigid motion is ~ -omega^2 m, found from stiffness terms of size ~ omega1^2 m, so its
+  /// sign is reliable only for (omega/omega1)^2 well above eps; at 1e-6 it is ~1e-12 against
+  /// rounding of ~1e-16 (the search's zero disc is 1e-7 omega1: the same scale).
+  static constexpr Scalar count_rigid_floor() { return Scalar(1e-6); }
+  /// accuracy: the closed (exponential) form of a beam's dynamic stiffness from b = 1 on (as the
+  /// compound's series_beta_limit); below, the power series of C0..C3 (the closed forms lose
+  /// b^-4 relative to cancellation as b -> 0, the series none).
+  static constexpr Scalar count_series_limit() { return Scalar(1); }
+  /// margin: a pivot exactly 0 (omega is, to the last bit, a natural frequency of a part of the
+  /// chain with the rest clamped): the count is taken at omega (1 + k nudge) for k = 1..retries
+  /// instead, a few ulps away.
+  static constexpr Scalar count_nudge() { return Scalar(4) * limits::epsilon(); }
+  static constexpr int count_retries() { return 3; }
+  /// margin: a finite spectrum found whole is certified by the count below this multiple of its
+  /// largest natural frequency (well beyond it, as the contour's disc of roots/search.hpp).
+  static constexpr Scalar count_whole_radius() { return Scalar(4); }
+  /// accuracy: find_eigenvalues takes the count's roots only when every residual
+  /// (CharacteristicValue::relative) is below this (issue 13: every accepted root below 1e-12;
+  /// a root of the stable characteristic has ~0.27 b eps, 2e-13 at b = 1600), else the contour.
+  static constexpr Scalar count_accepted_residual() { return Scalar(1e-12); }
+
   // --- the characteristic function and beam functions (chain/, detail/) --------------------
 
   /// margin: a squared modulus below this may have lost digits to gradual underflow; then
@@ -87,8 +117,9 @@ struct Tolerances {
   static constexpr Scalar square_range_low() { return power_of_two<Scalar>(-(limits::max_exponent * 225 / 256)); }
   static constexpr Scalar square_range_high() { return power_of_two<Scalar>(limits::max_exponent * 225 / 256); }
 
-  /// accuracy: the power series of the beam functions stops when a term is below this
-  /// relative to the sum (a quarter ulp: the sum is then correct to rounding).
+  /// accuracy: the power series of the beam functions (and of the time response's phi_k) stops
+  /// when a term is below this relative to the sum (a quarter ulp: the sum is then correct to
+  /// rounding).
   static constexpr Scalar series_tolerance() { return limits::epsilon() * Scalar(0.25); }
 
   // --- the transfer function (response/transfer_function.hpp) -----------------------------
@@ -98,12 +129,59 @@ struct Tolerances {
   /// solution that large carries no correct digit.
   static constexpr Scalar pole_growth() { return Scalar(1) / (Scalar(16) * limits::epsilon()); }
 
+  // --- the pole expansion of the time response (response/time_response.hpp) ----------------
+
+  /// margin: contour radius / distance to the nearest other singularity; the trapezoid error
+  /// falls like 0.4^samples and G stays within a factor 1 / 0.6 of its principal part's size.
+  static constexpr Scalar expansion_contour_ratio() { return Scalar(0.4); }
+  /// margin: samples beyond those that bring 0.4^samples below 2^-digits.
+  static constexpr int expansion_extra_samples() { return 8; }
+  /// The trapezoid points of a pole's contour: 0.4^N below 2^-digits, plus the extra ones
+  /// (49 for double).
+  /// accuracy: two poles of the expansion within this relative distance (64 eps) are one
+  /// repeated pole to rounding (refused: only s = 0 may be a multiple pole there).
+  static constexpr Scalar expansion_repeated_pole() { return limits::epsilon() * Scalar(64); }
+  /// margin: the power series of phi_k(z) (used for |z| < k + 1, where its terms shrink from the
+  /// first) stops at series_tolerance, and after at most this many terms (not reached: for
+  /// double the terms fall below a quarter ulp of the sum within a few dozen).
+  static constexpr int phi_series_terms() { return 400; }
+  static int expansion_samples() {
+    using std::ceil;
+    using std::log2;
+    return static_cast<int>(ceil(Scalar(limits::digits) / log2(Scalar(1) / expansion_contour_ratio()))) +
+           expansion_extra_samples();
+  }
+
   // --- the modal model (modal/) -----------------------------------------------------------
 
   /// margin: the fit's sample circles (and the residues' contours) have a radius of at least
   /// fit_radius_floor times the largest modelled |lambda|, so that an eigenvalue near 0 does not
   /// get a circle too small to sample G(s) above its rounding.
   static constexpr Scalar fit_radius_floor() { return Scalar(1e-3); }
+  /// margin: a fit sample point on which G is singular (another eigenvalue: a wandering design
+  /// run can put one on the circle) is turned about its eigenvalue by fit_turn_angle (rad), at
+  /// most fit_max_turns times before the fit gives up: more than enough to step off it.
+  static constexpr Scalar fit_turn_angle() { return Scalar(0.3); }
+  static constexpr int fit_max_turns() { return 8; }
+
+  // --- the residue route of the modal model (modal/residues.hpp) ---------------------------
+
+  /// margin: the contour radius is at most this fraction of the distance to the nearest other
+  /// modelled eigenvalue (the pole expansion's ratio, expansion_contour_ratio: G stays within
+  /// 1 / 0.6 of its principal part).
+  static constexpr Scalar residue_neighbour_ratio() { return Scalar(0.4); }
+  /// margin: fewest trapezoid points (the half rule then still has 4).
+  static constexpr int residue_min_points() { return 8; }
+  /// margin: points beyond what the geometric rate asks for the working precision.
+  static constexpr int residue_extra_points() { return 2; }
+  /// margin: a contour on which G is singular at one of its points is turned by this fraction
+  /// of its point spacing, at most residue_max_turns times (0.3: no turn brings a point back
+  /// to where an earlier turn put one).
+  static constexpr Scalar residue_turn_step() { return Scalar(0.3); }
+  static constexpr int residue_max_turns() { return 8; }
+  /// margin: a contour whose principal part is below this fraction of the largest one is a mode
+  /// the sensors or the actuators do not see; its checks are taken relative to this floor.
+  static constexpr Scalar residue_unseen() { return Scalar(1e-10); }
 
   // --- the mode shapes (modes/) -----------------------------------------------------------
 

@@ -122,9 +122,6 @@ struct ModalModel {
 };
 
 namespace detail {
-/// Turns of a fit sample point about its eigenvalue (0.3 rad each) before giving up: more than
-/// enough to step off an eigenvalue that a wandering design run put on the circle.
-constexpr int kMaxFitPointTurns = 8;
 
 /// How many of the eigenvalues are exactly 0 at the head of the list (find_eigenvalues returns
 /// the roots at the origin exactly, first); throws if a zero comes later.
@@ -226,8 +223,8 @@ void fit_by_svd(const BasicPlant<Scalar>& plant, const BasicFitOptions<Scalar>& 
     const Complex<Scalar> centre = model.eigenvalues(k / fit.points_per_eigenvalue);
     auto gk = try_transfer_function(plant, s);
     ++model.evaluations;
-    for (int turn = 0; !gk && turn < kMaxFitPointTurns; ++turn) {
-      s = centre + (s - centre) * std::polar(Scalar(1), Scalar(0.3));
+    for (int turn = 0; !gk && turn < Tolerances<Scalar>::fit_max_turns(); ++turn) {
+      s = centre + (s - centre) * std::polar(Scalar(1), Tolerances<Scalar>::fit_turn_angle());
       gk = try_transfer_function(plant, s);
       ++model.evaluations;
     }
@@ -319,7 +316,7 @@ void fit_by_residues(const BasicPlant<Scalar>& plant, const BasicFitOptions<Scal
   // the actuators do not see at all (its residue is rounding, and so is anything relative to it)
   model.fit_residual = 0;
   for (std::size_t k = 0; k < groups; ++k) {
-    const Scalar scale = std::max(size[k], ResidueConstants<Scalar>::unseen() * largest);
+    const Scalar scale = std::max(size[k], Tolerances<Scalar>::residue_unseen() * largest);
     if (scale > Scalar(0)) model.fit_residual = std::max({model.fit_residual, misfit[k] / scale, quadrature[k] / scale, beyond[k] / scale});
   }
   // no pole of G at any modelled eigenvalue: nothing is explained

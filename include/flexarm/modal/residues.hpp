@@ -70,35 +70,18 @@ struct ContourLaurent {
 
 namespace detail {
 
-/// Named constants of the residue route (margins in the sense of detail/tolerances.hpp).
-template <class Scalar>
-struct ResidueConstants {
-  /// margin: the contour radius is at most this fraction of the distance to the nearest other
-  /// modelled eigenvalue (the pole expansion's ratio: G stays within 1 / 0.6 of its principal part).
-  static constexpr Scalar neighbour_ratio() { return Scalar(0.4); }
-  /// margin: fewest trapezoid points (the half rule then still has 4).
-  static constexpr int min_points() { return 8; }
-  /// margin: points beyond what the geometric rate asks for the working precision.
-  static constexpr int extra_points() { return 2; }
-  /// Turns of a contour (0.3 of its point spacing each) when G is singular at one of its points.
-  static constexpr int max_turns() { return 8; }
-  /// margin: a contour whose principal part is below this fraction of the largest one is a mode
-  /// the sensors or the actuators do not see; its checks are taken relative to this floor.
-  static constexpr Scalar unseen() { return Scalar(1e-10); }
-};
-
-/// N for the working precision: (r / D)^N below 2^-digits, plus extra_points, even, at least
-/// min_points.
+/// N for the working precision: (r / D)^N below 2^-digits, plus residue_extra_points, even, at
+/// least residue_min_points (detail/tolerances.hpp).
 template <class Scalar>
 int residue_points(Scalar radius, Scalar clearance) {
   using std::ceil;
   using std::log2;
-  using K = ResidueConstants<Scalar>;
+  using K = Tolerances<Scalar>;
   const Scalar ratio = radius / clearance;
-  int n = K::min_points();
+  int n = K::residue_min_points();
   if (ratio > Scalar(0) && ratio < Scalar(1)) {
     const Scalar need = ceil(Scalar(std::numeric_limits<Scalar>::digits) / log2(Scalar(1) / ratio));
-    n = std::max(n, static_cast<int>(need) + K::extra_points());
+    n = std::max(n, static_cast<int>(need) + K::residue_extra_points());
   }
   return n + n % 2;
 }
@@ -133,13 +116,13 @@ ResidueGeometry<Scalar> residue_geometry(const Eigen::Matrix<Complex<Scalar>, Ei
                                          int points, Scalar zero_scale, bool jordan) {
   using std::abs;
   using C = Complex<Scalar>;
-  using K = ResidueConstants<Scalar>;
+  using K = Tolerances<Scalar>;
   ResidueGeometry<Scalar> out;
   const int n = static_cast<int>(eigenvalues.size());
   // the fit's floor for eigenvalues near 0 (fit_sample_points)
   Scalar floor = 0;
   for (int j = 0; j < n; ++j) floor = std::max(floor, abs(eigenvalues(j)));
-  floor *= Tolerances<Scalar>::fit_radius_floor();
+  floor *= K::fit_radius_floor();
   std::vector<C> distinct;
   for (int j = 0; j < n; ++j) {
     const auto it = std::find(distinct.begin(), distinct.end(), eigenvalues(j));
@@ -159,7 +142,7 @@ ResidueGeometry<Scalar> residue_geometry(const Eigen::Matrix<Complex<Scalar>, Ei
     const Scalar scale = mu == C(0) ? std::max(zero_scale, floor) : std::max(abs(mu), floor);
     ResidueContour<Scalar> c;
     c.centre = mu;
-    c.radius = std::min(offset * scale, K::neighbour_ratio() * d);
+    c.radius = std::min(offset * scale, K::residue_neighbour_ratio() * d);
     c.clearance = std::min(d, scale);
     c.points = points > 0 ? points : residue_points(c.radius, c.clearance);
     c.order = mu == C(0) && jordan ? 2 : 1;
@@ -195,14 +178,14 @@ ContourLaurent<Scalar> contour_laurent(const BasicPlant<Scalar>& plant, const Re
   const int n = contour.points, q = contour.order;
   const int p = plant.outputs(), m = plant.inputs();
   int evaluations = 0;
-  for (int turn = 0; turn <= ResidueConstants<Scalar>::max_turns(); ++turn) {
+  for (int turn = 0; turn <= Tolerances<Scalar>::residue_max_turns(); ++turn) {
     ContourLaurent<Scalar> out;
     out.laurent.assign(static_cast<std::size_t>(q), Matrix::Zero(p, m));
     out.half.assign(static_cast<std::size_t>(q), Matrix::Zero(p, m));
     out.beyond = Matrix::Zero(p, m);
     bool ok = true;
     for (int k = 0; k < n && ok; ++k) {
-      Scalar angle = (Scalar(k) + Scalar(0.5) + Scalar(0.3) * Scalar(turn)) * Scalar(2) * pi / Scalar(n);
+      Scalar angle = (Scalar(k) + Scalar(0.5) + Tolerances<Scalar>::residue_turn_step() * Scalar(turn)) * Scalar(2) * pi / Scalar(n);
       if (contour.centre.imag() < Scalar(0)) angle = -angle;
       const C offset = contour.radius * C(cos(angle), sin(angle));
       const C s = contour.centre + offset;

@@ -42,6 +42,7 @@
 #include <utility>
 #include <vector>
 
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/plant/plant.hpp"
 #include "flexarm/plant/plant_characteristic.hpp"
@@ -188,19 +189,6 @@ struct PoleExpansion {
 
 namespace detail {
 
-/// Named constants of the expansion (margins in the sense of detail/tolerances.hpp).
-template <class Scalar>
-struct ExpansionConstants {
-  /// margin: contour radius / distance to the nearest other singularity; the trapezoid error
-  /// falls like 0.4^samples and G stays within a factor 1 / 0.6 of its principal part's size.
-  static constexpr Scalar contour_ratio() { return Scalar(0.4); }
-  static int samples() {
-    using std::ceil;
-    using std::log2;
-    return static_cast<int>(ceil(Scalar(std::numeric_limits<Scalar>::digits) / log2(Scalar(1) / contour_ratio()))) + 8;
-  }
-};
-
 /// phi_k(z) = sum_{i >= 0} z^i / (i + k)! (phi_0 = e^z, phi_{k+1}(z) = (phi_k(z) - 1/k!) / z):
 /// t^{k} phi_k(lambda t) is the response of 1/(s - lambda) to t^{k-1} / (k-1)!. The series is
 /// used for |z| < k + 1 (its terms shrink from the first, so it loses at most a few digits),
@@ -215,9 +203,9 @@ Complex<Scalar> phi(int k, const Complex<Scalar>& z) {
     Scalar inverse_factorial = 1;
     for (int i = 2; i <= k; ++i) inverse_factorial /= Scalar(i);
     C term(inverse_factorial), sum(0);
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < detail::Tolerances<Scalar>::phi_series_terms(); ++i) {
       sum += term;
-      if (abs(term) <= std::numeric_limits<Scalar>::epsilon() * abs(sum) / Scalar(4)) break;
+      if (abs(term) <= detail::Tolerances<Scalar>::series_tolerance() * abs(sum)) break;
       term *= z / Scalar(i + k + 1);
     }
     return sum;
@@ -246,7 +234,7 @@ class ExpansionBuilder {
     FLEXARM_CHECK(options.remainder_order >= 0 && options.remainder_order <= BasicInputSignal<Scalar>::kMaxInputOrder,
                   "remainder_order", "must be in 0.." << BasicInputSignal<Scalar>::kMaxInputOrder);
     FLEXARM_CHECK(options.samples == 0 || options.samples >= 8, "samples", "must be 0 (automatic) or at least 8");
-    samples_ = options.samples > 0 ? options.samples : ExpansionConstants<Scalar>::samples();
+    samples_ = options.samples > 0 ? options.samples : detail::Tolerances<Scalar>::expansion_samples();
     out_.outputs = plant.outputs();
     out_.inputs = plant.inputs();
     out_.remainder_order = options.remainder_order;
@@ -294,7 +282,7 @@ class ExpansionBuilder {
       if (r.value.imag() < Scalar(0) && has_root(std::conj(r.value))) continue;
       const C upper = r.value.imag() < Scalar(0) ? std::conj(r.value) : r.value;
       for (const auto& t : out_.terms)
-        if (abs(t.pole - upper) <= std::numeric_limits<Scalar>::epsilon() * Scalar(64) * abs(upper))
+        if (abs(t.pole - upper) <= detail::Tolerances<Scalar>::expansion_repeated_pole() * abs(upper))
           return fail("a repeated eigenvalue at s = " + describe(upper) + " (only s = 0 may be a multiple pole here)");
       PoleTerm<Scalar> term;
       term.pole = upper;
@@ -349,7 +337,7 @@ class ExpansionBuilder {
   bool principal_part(PoleTerm<Scalar>& term) {
     const Scalar d = clearance(term.pole);
     if (!(d > Scalar(0))) return fail("no room for a contour around s = " + describe(term.pole));
-    term.radius = ExpansionConstants<Scalar>::contour_ratio() * d;
+    term.radius = detail::Tolerances<Scalar>::expansion_contour_ratio() * d;
     term.laurent.assign(static_cast<std::size_t>(term.multiplicity), Matrix::Zero(out_.outputs, out_.inputs));
     for (int m = 0; m < samples_; ++m) {
       const C offset = term.radius * unit_point(m);
@@ -399,7 +387,7 @@ class ExpansionBuilder {
     for (const auto& r : out_.roots.roots)
       if (r.value != C(0)) first = first > Scalar(0) ? std::min(first, abs(r.value)) : abs(r.value);
     if (!(first > Scalar(0))) return fail("no room for the remainder's contour");
-    const Scalar rho = ExpansionConstants<Scalar>::contour_ratio() * first;
+    const Scalar rho = detail::Tolerances<Scalar>::expansion_contour_ratio() * first;
     out_.remainder_radius = rho;
     const int terms = PoleExpansion<Scalar>::kRemainderTerms;
     out_.remainder.assign(static_cast<std::size_t>(terms), Matrix::Zero(out_.outputs, out_.inputs));

@@ -110,34 +110,6 @@ struct NaturalFrequencyCount {
 
 namespace detail {
 
-/// Thresholds of the count (the style of detail/tolerances.hpp: margin or accuracy).
-template <class Scalar>
-struct WittrickTolerances {
-  using limits = std::numeric_limits<Scalar>;
-  /// margin: the kinematic constraint matrix of the rigid-body motions (unit coefficients and
-  /// positions divided by the chain's length) has a pivot below this relative to its largest:
-  /// two supports closer than about 1e-9 of the chain's length are one support.
-  static constexpr Scalar rigid_rank() { return Scalar(1e-9); }
-  /// margin: on a chain with rigid-body motions the count is refused below this times omega1
-  /// (the search's frequency scale, mode_count_frequency(g, 1/2)): the negative pivot of a
-  /// rigid motion is ~ -omega^2 m, found from stiffness terms of size ~ omega1^2 m, so its
-  /// sign is reliable only for (omega/omega1)^2 well above eps; at 1e-6 it is ~1e-12 against
-  /// rounding of ~1e-16 (the search's zero disc is 1e-7 omega1: the same scale).
-  static constexpr Scalar rigid_floor() { return Scalar(1e-6); }
-  /// accuracy: the closed (exponential) form of a beam's dynamic stiffness from b = 1 on (as the
-  /// compound's series_beta_limit); below, the power series of C0..C3 (the closed forms lose
-  /// b^-4 relative to cancellation as b -> 0, the series none).
-  static constexpr Scalar series_limit() { return Scalar(1); }
-  /// a pivot exactly 0 (omega is, to the last bit, a natural frequency of a part of the chain
-  /// with the rest clamped): the count is taken at omega (1 + k nudge) for k = 1..retries
-  static constexpr Scalar nudge() { return Scalar(4) * limits::epsilon(); }
-  static constexpr int retries() { return 3; }
-  /// accuracy: find_eigenvalues takes the count's roots only when every residual
-  /// (CharacteristicValue::relative) is below this (issue 13: every accepted root below 1e-12;
-  /// a root of the stable characteristic has ~0.27 b eps, 2e-13 at b = 1600), else the contour.
-  static constexpr Scalar accepted_residual() { return Scalar(1e-12); }
-};
-
 /// J0 of a beam: its clamped-clamped natural frequencies below omega, the roots of
 /// cos b cosh b = 1 with b_n < b: J0 = i - (1 - (-1)^i sg(1 - cos b cosh b)) / 2, i = floor(b / pi)
 /// (Wittrick & Williams 1971; continuous across b = i pi, so the rounding of floor is harmless).
@@ -183,7 +155,7 @@ bool beam_dynamic_stiffness(const BasicBeam<Scalar>& beam, Scalar omega, Eigen::
   const Scalar b = L * beam.wavenumber_scale() * sqrt(omega);
   j0 = 0;
   Scalar f1, f2, f3, f4, f5, f6;
-  if (b < WittrickTolerances<Scalar>::series_limit()) {
+  if (b < Tolerances<Scalar>::count_series_limit()) {
     const Scalar b4 = b * b * b * b;
     const auto cs = beam_functions_series(Complex<Scalar>(b4));
     const Scalar c0 = cs[0].real(), c1 = cs[1].real(), c2 = cs[2].real(), c3 = cs[3].real();
@@ -456,7 +428,7 @@ class SturmSweep {
 /// moves without deforming is straight), continuous, zero at supports (a ground spring with
 /// k > 0, pinned or clamped ends) with zero slope at clamped and sliding ends. Their number is
 /// the unknowns (w at the left end and one slope per stretch) minus the rank of those
-/// constraints (positions scaled by the chain's length; WittrickTolerances::rigid_rank).
+/// constraints (positions scaled by the chain's length; Tolerances::count_rigid_rank).
 template <class Scalar>
 int rigid_body_modes(const BasicChain<Scalar>& chain) {
   using std::abs;
@@ -494,15 +466,15 @@ int rigid_body_modes(const BasicChain<Scalar>& chain) {
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> c(static_cast<Eigen::Index>(rows.size()), unknowns);
   for (std::size_t i = 0; i < rows.size(); ++i) c.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
   Eigen::FullPivLU<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> lu(c);
-  lu.setThreshold(WittrickTolerances<Scalar>::rigid_rank());
+  lu.setThreshold(Tolerances<Scalar>::count_rigid_rank());
   return unknowns - static_cast<int>(lu.rank());
 }
 
 /// The count at one omega > 0 (the sweep, retried at omega (1 + k nudge) on an exact zero pivot).
 template <class Scalar>
 bool wittrick_williams_count(const BasicChain<Scalar>& chain, Scalar omega, int& members, int& negatives) {
-  for (int attempt = 0; attempt <= WittrickTolerances<Scalar>::retries(); ++attempt) {
-    const Scalar w = omega * (Scalar(1) + Scalar(attempt) * WittrickTolerances<Scalar>::nudge());
+  for (int attempt = 0; attempt <= Tolerances<Scalar>::count_retries(); ++attempt) {
+    const Scalar w = omega * (Scalar(1) + Scalar(attempt) * Tolerances<Scalar>::count_nudge());
     SturmSweep<Scalar> sweep(chain.left(), w);
     for (const auto& e : chain.elements()) {
       sweep.add(e);
@@ -557,7 +529,7 @@ NaturalFrequencyCount count_natural_frequencies_below(const BasicChain<Scalar>& 
     return out;
   }
   if (out.zero_modes > 0) {
-    const Scalar floor = detail::WittrickTolerances<Scalar>::rigid_floor() * detail::count_frequency_scale(chain);
+    const Scalar floor = detail::Tolerances<Scalar>::count_rigid_floor() * detail::count_frequency_scale(chain);
     if (omega < floor) {
       out.message = "omega = " + detail::format_number(omega) + " is below " +
                     detail::format_number(floor) + " (1e-6 of the chain's frequency scale), where the " +
@@ -634,7 +606,7 @@ class NaturalFrequencySearch {
     }
     out_.zero_modes = rigid_body_modes(chain_);
     for (int k = 0; k < out_.zero_modes; ++k) frequencies_.push_back({Scalar(0), 0});
-    floor_ = out_.zero_modes > 0 ? WittrickTolerances<Scalar>::rigid_floor() * count_frequency_scale(chain_) : Scalar(0);
+    floor_ = out_.zero_modes > 0 ? Tolerances<Scalar>::count_rigid_floor() * count_frequency_scale(chain_) : Scalar(0);
     Scalar hi = 0;
     int count_hi = 0;
     if (out_.zero_modes >= n_)
@@ -1002,7 +974,7 @@ RootSet<Scalar> eigenvalues_by_count(const BasicChain<Scalar>& chain, int count)
   if (k < f.size())
     radius = (f[k - 1] + f[k]) / 2;
   else  // a finite spectrum, whole: well beyond its largest frequency, as the contour's
-    radius = f.back() > Scalar(0) ? Scalar(4) * f.back() : count_frequency_scale(chain);
+    radius = f.back() > Scalar(0) ? Tolerances<Scalar>::count_whole_radius() * f.back() : count_frequency_scale(chain);
   const NaturalFrequencyCount counted = count_natural_frequencies_below(chain, radius);
   ++out.evaluations;
   out.radius = radius;
@@ -1013,10 +985,10 @@ RootSet<Scalar> eigenvalues_by_count(const BasicChain<Scalar>& chain, int count)
   // sign change (an even multiplicity, or the count's switch off by more than its window) is
   // refused here, and the caller takes the contour
   for (const auto& r : out.roots)
-    if (!(r.residual < WittrickTolerances<Scalar>::accepted_residual())) {
+    if (!(r.residual < Tolerances<Scalar>::count_accepted_residual())) {
       out.status = Status::max_iterations;
       out.message = "the Wittrick-Williams count's root " + format_number(r.value.imag()) + " has residual " +
-                    format_number(r.residual) + ", not below " + format_number(WittrickTolerances<Scalar>::accepted_residual());
+                    format_number(r.residual) + ", not below " + format_number(Tolerances<Scalar>::count_accepted_residual());
       return out;
     }
   out.certified = out.counted_in_disc && *out.counted_in_disc == out.found_in_disc;
