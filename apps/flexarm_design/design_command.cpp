@@ -75,7 +75,7 @@ int run_design(const std::vector<std::string>& args) {
   for (const auto& w : result.warnings) note(a, spec.name + ": warning: " + w);
   // exit 0 only for a closed loop that meets the specification (design/verdict.hpp), not for a
   // loop that merely stopped on its rule
-  return result.specification_met ? exit_success : exit_not_met;
+  return result.specification_met() ? exit_success : exit_not_met;
 }
 
 }  // namespace flexarm::cli

@@ -126,7 +126,7 @@ int run_response(const std::vector<std::string>& args) {
         if (std::isfinite(d)) worst = std::max(worst, d);
       }
   }
-  const bool met = roots.certified && (!lp.design || lp.design->specification_met);
+  const bool met = roots.certified && (!lp.design || lp.design->specification_met());
 
   if (a.has("csv")) {
     std::ostringstream csv;

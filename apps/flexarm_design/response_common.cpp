@@ -24,7 +24,7 @@ LoopPlant loop_plant(const ArmSpec& spec, ResponseLoop loop, const Arguments& a)
   if (loop == ResponseLoop::spec) return {spec.plant, std::nullopt};
   FLEXARM_CHECK(spec.design.has_value(), "/design", "the designed loop needs a design section");
   DesignResult<double> d = design<double>(spec.plant, *spec.design);
-  note(a, spec.name + ": design: " + to_string(d.status) + (d.specification_met ? ", specification met" : ", specification NOT met") +
+  note(a, spec.name + ": design: " + to_string(d.status) + (d.specification_met() ? ", specification met" : ", specification NOT met") +
               ": " + d.message);
   FLEXARM_CHECK(d.closed_loop_plant.has_value(), "/design", "the design gave no closed loop: " << d.message);
   Plant p = *d.closed_loop_plant;
@@ -34,7 +34,7 @@ LoopPlant loop_plant(const ArmSpec& spec, ResponseLoop loop, const Arguments& a)
 nlohmann::ordered_json design_summary(const DesignResult<double>& d) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["status"] = to_string(d.status);
-  j["specification_met"] = d.specification_met;
+  j["specification_met"] = d.specification_met();
   j["message"] = d.message;
   j["position_gain"] = d.position_gain;
   j["velocity_gain"] = d.velocity_gain;

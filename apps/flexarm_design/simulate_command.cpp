@@ -139,7 +139,7 @@ int run_simulate(const std::vector<std::string>& args) {
     for (const auto& term : expansion.terms) rigid = rigid || term.pole == complex(0);
     if (!rigid) g0 = static_gain(expansion);
   }
-  const bool met = certified && (!lp.design || lp.design->specification_met);
+  const bool met = certified && (!lp.design || lp.design->specification_met());
   const int p = plant.outputs();
 
   if (a.has("csv")) {

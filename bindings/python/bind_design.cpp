@@ -257,14 +257,15 @@ int
   py::class_<Check>(m, "ModeCheck", "A closed-loop eigenvalue examined after the loop (sec. 4.3.3).")
       .def_readonly("eigenvalue", &Check::eigenvalue, "s (1/time)")
       .def_readonly("natural_frequency", &Check::natural_frequency, "|s| (rad/time)")
-      .def_readonly("damping_ratio", &Check::damping_ratio, "-Re(s)/|s| (dimensionless)")
+      .def_readonly("damping_ratio", &Check::damping_ratio,
+                    "-Re(s)/|s| (dimensionless); None at s = 0 (a rigid-body mode has no damping ratio)")
       .def_readonly("placed", &Check::placed, "meets a target within the tolerance (relative to |target|)")
       .def_readonly("unstable", &Check::unstable, "Re(s) >= -stability_margin |s|")
       .def_readonly("dominates_targets", &Check::dominates_targets,
                     "not placed, below the targets' natural frequency and slower than they are (sec. 4.3.3)")
       .def_readonly("lightly_damped", &Check::lightly_damped, "stable, not placed, damping ratio below light_damping")
       .def("__repr__", [](const Check& c) {
-        return "ModeCheck(eigenvalue=" + repr_complex(c.eigenvalue) + ", damping_ratio=" + repr_double(c.damping_ratio) +
+        return "ModeCheck(eigenvalue=" + repr_complex(c.eigenvalue) + ", damping_ratio=" + (c.damping_ratio ? repr_double(*c.damping_ratio) : std::string("None")) +
                ", placed=" + (c.placed ? "True" : "False") + ")";
       });
 
@@ -346,16 +347,19 @@ The result of `design`: every iteration, the final gains, the higher-mode check 
       .def_readonly("position_gain", &Result::position_gain, "final total kp (torque/rad)")
       .def_readonly("velocity_gain", &Result::velocity_gain, "final total kv (torque/(rad/time))")
       .def_readonly("verdict", &Result::verdict, "DesignVerdict of the closed loop with the final gains")
-      .def_readonly("specification_met", &Result::specification_met, "verdict.specification_met")
+      .def_property_readonly("specification_met", &Result::specification_met, "verdict.specification_met")
       .def_property_readonly(
           "method", [](const Result& r) { return std::string(to_string(r.method)); }, "the route that gave the gains")
       .def_readonly("exact", &Result::exact, "ExactDesign for one joint and two targets, else None")
-      .def_readonly("higher_modes", &Result::higher_modes, "list of ModeCheck: every closed-loop eigenvalue the verdict examined (checked_root_count of them)")
-      .def_readonly("higher_modes_certified", &Result::higher_modes_certified,
-                    "whether the closed-loop eigenvalue list is certified (RootSet.certified)")
-      .def_readonly("higher_modes_found", &Result::higher_modes_found, "closed-loop roots found in the counting disc")
-      .def_readonly("higher_modes_counted", &Result::higher_modes_counted,
-                    "closed-loop roots counted there (RootSet.counted_in_disc; None: unresolved)")
+      .def_property_readonly("higher_modes", &Result::higher_modes,
+                             "verdict.modes, a list of ModeCheck: every closed-loop eigenvalue the verdict examined "
+                             "(checked_root_count of them)")
+      .def_property_readonly("higher_modes_certified", &Result::higher_modes_certified,
+                             "verdict.certified: whether the closed-loop eigenvalue list is certified (RootSet.certified)")
+      .def_property_readonly("higher_modes_found", &Result::higher_modes_found,
+                             "verdict.found: closed-loop roots found in the counting disc")
+      .def_property_readonly("higher_modes_counted", &Result::higher_modes_counted,
+                             "verdict.counted: closed-loop roots counted there (RootSet.counted_in_disc; None: unresolved)")
       .def_readonly("dominant_placed", &Result::dominant_placed,
                     "the targets are met and no other root dominates them (sec. 4.3.3)")
       .def_readonly("warnings", &Result::warnings, "list of str")

@@ -233,8 +233,8 @@ s : complex
 
 Returns
 -------
-float
-    Dimensionless; NaN at s = 0.
+float or None
+    Dimensionless; None at s = 0 (a rigid-body mode has no damping ratio).
 )doc");
 }
 

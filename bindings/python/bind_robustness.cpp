@@ -158,7 +158,7 @@ bisections : int
       .def_property_readonly(
           "dominant", [](const Check& c) { return to_array(c.dominant); },
           "for each target the nearest root not yet taken (1/time)")
-      .def_readonly("worst_damping_ratio", &Check::worst_damping_ratio, "min of -Re s/|s| over the roots (dimensionless)")
+      .def_readonly("worst_damping_ratio", &Check::worst_damping_ratio, "min of -Re s/|s| over the roots that have one (dimensionless; a root at s = 0 has none; NaN when no root has one)")
       .def_readonly("smallest_decay_rate", &Check::smallest_decay_rate, "min of -Re s over the roots (1/time)");
 
   py::class_<Point>(m, "RobustnessPoint", "One point of a scan.")

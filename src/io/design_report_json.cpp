@@ -59,7 +59,7 @@ nlohmann::ordered_json mode_shapes_json(const DesignResult<double>& result, cons
   for (const auto& shape : summary.mode_shapes) {
     nlohmann::ordered_json e = nlohmann::ordered_json::object();
     std::size_t index = 0;  // of the shape's eigenvalue in higher_modes
-    while (index + 1 < result.higher_modes.size() && result.higher_modes[index].eigenvalue != shape.eigenvalue) ++index;
+    while (index + 1 < result.higher_modes().size() && result.higher_modes()[index].eigenvalue != shape.eigenvalue) ++index;
     e["mode_index"] = index;
     nlohmann::ordered_json m;
     to_json(m, shape);
@@ -118,7 +118,7 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
   j = nlohmann::ordered_json::object();
   j["name"] = run.name;
   j["status"] = to_string(result.status);
-  j["specification_met"] = result.specification_met;
+  j["specification_met"] = result.specification_met();
   j["method"] = to_string(result.method);
   j["message"] = result.message;
   j["joint"] = result.joint;
@@ -184,16 +184,16 @@ void to_json(nlohmann::ordered_json& j, const DesignRun& run) {
     }
   }
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
-  for (const auto& m : result.higher_modes) {
+  for (const auto& m : result.higher_modes()) {
     nlohmann::ordered_json e;
     mode_check_to_json(e, m);
     modes.push_back(e);
   }
   j["higher_modes"] = modes;
-  j["higher_modes_certificate"] = {{"found", result.higher_modes_found},
-                                   {"counted", result.higher_modes_counted ? nlohmann::ordered_json(*result.higher_modes_counted)
+  j["higher_modes_certificate"] = {{"found", result.higher_modes_found()},
+                                   {"counted", result.higher_modes_counted() ? nlohmann::ordered_json(*result.higher_modes_counted())
                                                                            : nlohmann::ordered_json(nullptr)},
-                                   {"certified", result.higher_modes_certified}};
+                                   {"certified", result.higher_modes_certified()}};
   j["dominant_placed"] = result.dominant_placed;
   j["verdict"] = verdict_json(result.verdict);
   if (result.exact) {

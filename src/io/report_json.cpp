@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -25,7 +24,8 @@ J eigenvalue_json(const complex& s, double residual) {
   j["re"] = number<J>(s.real());
   j["im"] = number<J>(s.imag());
   j["natural_frequency"] = number<J>(natural_frequency(s));
-  j["damping_ratio"] = number<J>(damping_ratio(s));
+  const auto zeta = damping_ratio(s);
+  j["damping_ratio"] = zeta ? number<J>(*zeta) : J(nullptr);
   j["residual"] = number<J>(residual);
   return j;
 }
@@ -109,10 +109,10 @@ void write_analysis(J& j, const AnalysisResult& result) {
 
 double natural_frequency(const complex& s) { return std::abs(s); }
 
-double damping_ratio(const complex& s) {
+std::optional<double> damping_ratio(const complex& s) {
   const double w = std::abs(s);
-  // + 0.0 turns -0.0 (an undamped root with Re s = -0) into 0
-  return w > 0 ? -s.real() / w + 0.0 : std::numeric_limits<double>::quiet_NaN();
+  if (!(w > 0)) return std::nullopt;
+  return -s.real() / w + 0.0;  // + 0.0 turns -0.0 (an undamped root with Re s = -0) into 0
 }
 
 std::string analysis_report_json(const AnalysisResult& result, int indent) {

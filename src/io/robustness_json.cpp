@@ -200,7 +200,7 @@ void robustness_report(J& j, const RobustnessResult<double>& result, const std::
   j["all_met"] = result.all_met;
   J d;
   d["status"] = to_string(design.status);
-  d["specification_met"] = design.specification_met;
+  d["specification_met"] = design.specification_met();
   d["method"] = to_string(design.method);
   d["message"] = design.message;
   j["design"] = d;

@@ -110,9 +110,13 @@ TEST_CASE("robustness CLI: case 2 over a tip payload of 0 .. 0.5 agrees with sin
         nearest = std::min(nearest, std::hypot(e["re"].get<double>() - re, e["im"].get<double>() - im));
       CHECK(nearest <= 1e-8 * std::hypot(re, im));
     }
-    // the worst damping ratio is the smallest of the analysed ones over the same roots
+    // the worst damping ratio is the smallest of the analysed ones over the same roots (a root at
+    // s = 0 has none: null in both reports)
     double worst = INFINITY;
-    for (std::size_t i = 0; i < point["poles"].size(); ++i) worst = std::min(worst, eigenvalues[i]["damping_ratio"].get<double>());
+    for (std::size_t i = 0; i < point["poles"].size(); ++i) {
+      CHECK(point["poles"][i]["damping_ratio"].is_null() == eigenvalues[i]["damping_ratio"].is_null());
+      if (!eigenvalues[i]["damping_ratio"].is_null()) worst = std::min(worst, eigenvalues[i]["damping_ratio"].get<double>());
+    }
     CHECK(point["worst_damping_ratio"].get<double>() == Approx(worst).margin(1e-8));
   }
   fs::remove_all(dir);

@@ -37,7 +37,7 @@ TEST_CASE("Table 4-2: the three cases converge like the paper's", "[design][pape
       const double bound = std::string(c.name) == "flexible" ? 5e-4 : std::string(c.name) == "stiff" ? 2e-5 : 1e-5;
       CHECK(diff <= bound);
     }
-    CHECK(result.specification_met);
+    CHECK(result.specification_met());
     CHECK(result.dominant_placed);
   }
 }
@@ -115,8 +115,8 @@ TEST_CASE("an unreachable specification is reported, and agrees with the exact s
   const auto result = design(Plant(paper_arm(), paper_sensors(), paper_actuators()), spec);
   INFO(result.message);
   REQUIRE(result.exact.has_value());
-  CHECK(result.specification_met == result.exact->verdict.specification_met);
-  if (!result.specification_met) {
+  CHECK(result.specification_met() == result.exact->verdict.specification_met);
+  if (!result.specification_met()) {
     REQUIRE_FALSE(result.verdict.failures.empty());
     for (const auto& f : result.verdict.failures) INFO(f);
     CHECK((!result.verdict.targets_met || !result.verdict.stable || !result.verdict.targets_dominant || !result.verdict.certified));

@@ -79,7 +79,7 @@ Eigen::VectorXd fe_tip_vector(const Chain& chain, int elements_per_beam) {
 
 TEST_CASE("design summary, case 2: the static values in closed form", "[design][summary]") {
   const auto result = paper_design({-1.36, 1.36});
-  REQUIRE(result.specification_met);
+  REQUIRE(result.specification_met());
   const auto summary = summarize_design(result);
   const auto& s = summary.step;
   INFO(s.reason << s.message);
@@ -203,7 +203,7 @@ TEST_CASE("design summary, stiff case: the overshoot is the dominant pair's exp(
   // shift the overshoot: 4.245 % here, so 5 % relative. (Not a check for case 2: its real root at
   // -4.67 lies only 2.4 times as far out as the pair and takes the overshoot to 3.0 %.)
   const auto result = paper_design({-0.35, 0.35});
-  REQUIRE(result.specification_met);
+  REQUIRE(result.specification_met());
   const auto summary = summarize_design(result);
   REQUIRE(summary.step.available);
   const double zeta = 1 / std::sqrt(2.0);
@@ -216,7 +216,7 @@ TEST_CASE("design summary, case 2: closed-loop mode shapes meet the boundary con
   const auto result = paper_design({-1.36, 1.36});
   const auto summary = summarize_design(result);
   std::size_t upper = 0;
-  for (const auto& m : result.higher_modes) upper += m.eigenvalue.imag() >= 0 ? 1 : 0;
+  for (const auto& m : result.higher_modes()) upper += m.eigenvalue.imag() >= 0 ? 1 : 0;
   REQUIRE(summary.mode_shapes.size() == upper);
   const Chain& chain = result.closed_loop_plant->chain();
   const auto fe = assemble_fe(chain, 20);

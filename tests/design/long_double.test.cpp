@@ -111,8 +111,8 @@ TEST_CASE("Table 4-2 flexible case in long double: the iterations and gains of d
   CHECK(std::hypot(dkp, dkv) <= bound);
   // the long double run's closed loop: certified roots, specification met
   CHECK(l.verdict.certified);
-  CHECK(l.higher_modes_certified);
-  CHECK(l.specification_met);
+  CHECK(l.higher_modes_certified());
+  CHECK(l.specification_met());
   CHECK(l.dominant_placed);
 }
 

@@ -47,12 +47,12 @@ TEST_CASE("an observer on the joint angle alone places four poles of the paper's
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   CHECK(result.feedback == FeedbackStructure::observer);
   REQUIRE(result.compensator);
   CHECK(result.compensator->states() == 4);
   CHECK(result.gains.isZero(0.0));
-  CHECK(result.higher_modes_certified);
+  CHECK(result.higher_modes_certified());
   const auto& c = *result.compensator;
   const auto fe = flexarm_test::fe_compensated_eigenvalues(spec.plant.chain(), 1, 24, c.A, c.B, c.C);
   std::vector<complex> targets = result.targets;
@@ -78,9 +78,9 @@ TEST_CASE("an observer on the tip deflection (non-collocated) meets its specific
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   REQUIRE(result.compensator);
-  for (const auto& m : result.higher_modes) {
+  for (const auto& m : result.higher_modes()) {
     if (!m.placed) continue;
     INFO("placed root " << m.eigenvalue);
     const auto h = result.compensator->evaluate(m.eigenvalue);
@@ -111,19 +111,19 @@ TEST_CASE("two links with a root strain gauge on each: the poles placed through 
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   CHECK(result.verdict.targets_met);
   CHECK_FALSE(result.verdict.stable);
-  CHECK(result.higher_modes_certified);
+  CHECK(result.higher_modes_certified());
   REQUIRE(result.compensator);
   CHECK(result.compensator->states() == 4);
   std::vector<complex> unstable;
-  for (const auto& m : result.higher_modes)
+  for (const auto& m : result.higher_modes())
     if (m.eigenvalue.real() >= 0 && m.eigenvalue.imag() > 0) unstable.push_back(m.eigenvalue);
   REQUIRE(unstable.size() == 2);
-  CHECK(result.higher_modes.size() >= 8u + static_cast<std::size_t>(spec.design->check_modes));
+  CHECK(result.higher_modes().size() >= 8u + static_cast<std::size_t>(spec.design->check_modes));
   int placed = 0;
-  for (const auto& m : result.higher_modes) {
+  for (const auto& m : result.higher_modes()) {
     if (!m.placed) continue;
     ++placed;
     INFO("placed root " << m.eigenvalue);
@@ -246,7 +246,7 @@ TEST_CASE("an observer's spillover into an undamped mode is reported, and the FE
   const auto result = design(plant, spec);
   INFO(result.message);
   CHECK(result.status == Status::converged);
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   CHECK_FALSE(result.verdict.stable);
   REQUIRE(result.compensator);
   const ModeCheck<double>* unstable = nullptr;

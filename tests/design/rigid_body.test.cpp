@@ -10,6 +10,7 @@
 #include <string>
 
 #include "flexarm/design/design_loop.hpp"
+#include "flexarm/design/robustness.hpp"
 #include "flexarm/response/transfer_function.hpp"
 
 using namespace flexarm;
@@ -82,7 +83,7 @@ TEST_CASE("case 2 with a free joint designs to the same total stiffness and damp
   const auto paper = design(fig41(1e-6), case2());
   REQUIRE(free.status == Status::converged);
   REQUIRE(paper.status == Status::converged);
-  CHECK(free.specification_met);
+  CHECK(free.specification_met());
   CHECK(free.iterations.size() == paper.iterations.size());  // 5 iterations, as Table 4-2
   // the characteristic function depends on k + kp alone: the designs meet the same targets to
   // the loop's tolerance (1e-6), so the totals agree to it times the gains' sensitivity
@@ -113,12 +114,37 @@ TEST_CASE("a damped free joint has a simple root at 0 and designs like a stiff o
   REQUIRE(roots.roots[1].value != complex(0));  // the angle settles: one root at 0, not two
   const auto result = design(plant, case2());
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   REQUIRE(result.exact.has_value());
   // the exact gains are totals over the joint's own c = 0.05 the same way (4 iterations;
   // measured 1.6e-7, 1.1e-7)
   CHECK(std::abs(result.position_gain - result.exact->gains.position_gain) < 1e-5 * std::abs(result.position_gain));
   CHECK(std::abs(result.velocity_gain - result.exact->gains.velocity_gain) < 1e-5 * std::abs(result.velocity_gain));
+}
+
+TEST_CASE("a closed loop with a root at s = 0: no damping ratio there, the worst one over the other roots", "[design][rigid][robustness]") {
+  // the damped free joint without gains: a simple root at 0 (the angle drifts), the others damped
+  const Plant plant = fig41(0.0, 0.05);
+  RootSearchOptions<double> search;
+  search.count = 5;
+  const auto check = check_closed_loop(plant.chain(), {complex(-1.36, 1.36), complex(-1.36, -1.36)}, VerdictOptions<double>{}, search);
+  REQUIRE(check.roots.certified);
+  REQUIRE(check.roots.roots[0].value == complex(0));
+  REQUIRE(check.verdict.modes.size() == check.roots.roots.size());
+  CHECK_FALSE(check.verdict.modes[0].damping_ratio.has_value());
+  CHECK(check.verdict.modes[0].unstable);
+  CHECK_FALSE(check.verdict.stable);
+  // the truth: -Re s / |s| from the root values, over the roots other than 0 (same divisions: exact)
+  double worst = INFINITY, decay = INFINITY;
+  for (const auto& r : check.roots.roots) {
+    decay = std::min(decay, -r.value.real());
+    if (r.value != complex(0)) worst = std::min(worst, -r.value.real() / std::abs(r.value));
+  }
+  REQUIRE(std::isfinite(worst));
+  CHECK(worst > 0);  // the joint's damping damps every moving mode
+  CHECK(check.worst_damping_ratio == worst);
+  CHECK(check.smallest_decay_rate == decay);  // 0: the root at s = 0
+  CHECK(decay == 0.0);
 }
 
 TEST_CASE("a pinned base's rigid rotation cannot be moved by an elbow torque and is refused before any iteration", "[design][rigid]") {

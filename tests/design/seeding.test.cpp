@@ -83,15 +83,15 @@ void compare_seeded_with_scratch(const std::string& name, double tolerance) {
   REQUIRE(a.cols() == b.cols());
   CHECK((a - b).norm() <= tolerance * b.norm());
   // the verdict's closed-loop roots (the certified list after the loop)
-  REQUIRE(seeded.result.higher_modes.size() == scratch.result.higher_modes.size());
-  for (std::size_t k = 0; k < seeded.result.higher_modes.size(); ++k) {
-    const complex x = seeded.result.higher_modes[k].eigenvalue, y = scratch.result.higher_modes[k].eigenvalue;
+  REQUIRE(seeded.result.higher_modes().size() == scratch.result.higher_modes().size());
+  for (std::size_t k = 0; k < seeded.result.higher_modes().size(); ++k) {
+    const complex x = seeded.result.higher_modes()[k].eigenvalue, y = scratch.result.higher_modes()[k].eigenvalue;
     CHECK(std::abs(x - y) <= tolerance * std::abs(y));
   }
-  CHECK(seeded.result.higher_modes_certified);
-  CHECK(seeded.result.higher_modes_found == scratch.result.higher_modes_found);
-  CHECK(seeded.result.higher_modes_counted == scratch.result.higher_modes_counted);
-  CHECK(seeded.result.specification_met == scratch.result.specification_met);
+  CHECK(seeded.result.higher_modes_certified());
+  CHECK(seeded.result.higher_modes_found() == scratch.result.higher_modes_found());
+  CHECK(seeded.result.higher_modes_counted() == scratch.result.higher_modes_counted());
+  CHECK(seeded.result.specification_met() == scratch.result.specification_met());
   std::printf("seeding, %s: %ld evaluations from scratch, %ld seeded (%zu searches)\n", name.c_str(), scratch.log.evaluations(),
               seeded.log.evaluations(), seeded.log.searches.size());
   // cheaper: the seeded searches skip the axis sweeps (counts, deterministic)

@@ -36,7 +36,7 @@ TEST_CASE("two motors, two angles and two rates: the loop places four poles of t
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
   CHECK_FALSE(result.joint_feedback);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   CHECK(result.verdict.certified);
   REQUIRE(result.gains.rows() == 2);
   REQUIRE(result.gains.cols() == 4);
@@ -88,7 +88,7 @@ TEST_CASE("tip-deflection feedback: the targets are met, the spillover instabili
   CHECK(result.status == Status::converged);
   CHECK(result.verdict.targets_met);
   CHECK_FALSE(result.verdict.stable);
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   bool checked = false;
   for (const auto& mode : result.verdict.modes) {
     if (!mode.unstable || !(mode.eigenvalue.real() > 0)) continue;
@@ -113,7 +113,7 @@ TEST_CASE("two motors, complex target pairs: the real modal form gives real gain
   const auto result = design(plant, spec);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   for (const auto& t : result.targets) {
     const ComplexMatrix<double> g = transfer_function(plant, t);
     const Eigen::MatrixXcd loop = Eigen::MatrixXcd::Identity(2, 2) + result.gains.cast<complex>() * g;

@@ -97,7 +97,7 @@ TEST_CASE("one motor, its angle and rate, four model states: the dominant pair p
   // the second pair is beyond the two gains: reported, and the specification is not met
   REQUIRE(result.unplaced_targets.size() == 2);
   CHECK(result.unplaced_targets[0] == complex(-2.0, 10.0));
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   REQUIRE_FALSE(result.verdict.failures.empty());
   CHECK_THAT(result.verdict.failures[0], Catch::Contains("not placed") && Catch::Contains("m + p - 1 = 2"));
   REQUIRE(result.iterations.size() == 2);
@@ -120,7 +120,7 @@ TEST_CASE("angle and tip deflection without a rate: the placed pair's mirror ima
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
   CHECK_FALSE(result.verdict.stable);
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   const complex mirror(1.36, 1.36);
   const auto roots = closed_loop_roots(result);
   CHECK(nearest_distance(roots, mirror) <= 1e-9 * std::abs(mirror));
@@ -253,7 +253,7 @@ TEST_CASE("the shipped two_link_three_sensors spec: two angles and one rate for 
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   CHECK(result.unplaced_targets.empty());
   REQUIRE(result.gains.rows() == 2);
   REQUIRE(result.gains.cols() == 3);
@@ -286,9 +286,9 @@ TEST_CASE("the shipped three_joint_space_arm spec: three motors and their rates,
   const auto result = design(spec.plant, *spec.design);
   INFO(result.message);
   REQUIRE(result.status == Status::converged);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   CHECK(result.unplaced_targets.empty());
-  CHECK(result.higher_modes_certified);
+  CHECK(result.higher_modes_certified());
   REQUIRE(result.gains.rows() == 3);
   REQUIRE(result.gains.cols() == 3);
   const auto fe_roots = fe_static_feedback_roots(spec.plant, result.gains, 4);

@@ -69,7 +69,7 @@ TEST_CASE("Table 4-2: the loop's final gains are the exact gains", "[design][exa
     // the pole positions with sensitivities of order one here, so they agree to ~1e-5 relative
     CHECK(result.position_gain == Approx(result.exact->gains.position_gain).epsilon(1e-5));
     CHECK(result.velocity_gain == Approx(result.exact->gains.velocity_gain).epsilon(1e-5));
-    CHECK(result.specification_met);
+    CHECK(result.specification_met());
     CHECK(result.exact->verdict.specification_met);
   }
 }
@@ -83,13 +83,50 @@ TEST_CASE("an unstable closed loop is never reported as meeting the specificatio
   spec.model_order = 1;
   const auto result = design(plant, spec);
   INFO(result.message);
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   CHECK_FALSE(result.verdict.stable);
   bool unstable_flagged = false;
-  for (const auto& m : result.higher_modes)
+  for (const auto& m : result.higher_modes())
     if (m.unstable && m.eigenvalue.real() > 0) unstable_flagged = true;
   CHECK(unstable_flagged);
   CHECK(any_contains(result.verdict.failures, "is not stable"));
+}
+
+TEST_CASE("a root at s = 0 has no damping ratio and fails the stability test, not the light-damping one", "[design][verdict][rigid]") {
+  // a hand-made certified root list (the verdict's input): a rigid-body root at 0, the targets,
+  // and a lightly damped pair above them; the truths are the definitions -Re s / |s| and (b)
+  RootSet<double> roots;
+  for (const complex s : {complex(0, 0), complex(-1, -2), complex(-1, 2), complex(-0.05, -10), complex(-0.05, 10)})
+    roots.roots.push_back({s, 0.0, 0});
+  roots.found_in_disc = 5;
+  roots.counted_in_disc = 5;
+  roots.certified = true;
+  roots.status = Status::converged;
+  const VerdictOptions<double> options;  // light_damping 0.02, stability_margin 1e-9
+  const auto v = judge_closed_loop(roots, {complex(-1, 2), complex(-1, -2)}, options);
+  REQUIRE(v.modes.size() == 5);
+  const auto& zero = v.modes[0];
+  CHECK_FALSE(zero.damping_ratio.has_value());  // no damping ratio, no -1 sentinel
+  CHECK(zero.natural_frequency == 0.0);
+  CHECK(zero.unstable);              // Re s = 0 is not below -margin |s| = 0
+  CHECK_FALSE(zero.lightly_damped);  // caught by (b), never by the light-damping test
+  CHECK_FALSE(zero.placed);
+  CHECK_FALSE(v.stable);
+  CHECK_FALSE(v.specification_met);
+  CHECK(any_contains(v.failures, "closed-loop root 0+0j is not stable"));
+  for (std::size_t k = 1; k < 5; ++k) {
+    const auto& m = v.modes[k];
+    REQUIRE(m.damping_ratio.has_value());
+    // one division: exact to rounding (1 ulp)
+    CHECK(*m.damping_ratio == Approx(-m.eigenvalue.real() / std::abs(m.eigenvalue)).epsilon(1e-15));
+  }
+  CHECK(v.modes[1].placed);
+  CHECK(v.modes[2].placed);
+  // 0.05 / |s| = 0.005 < 0.02: flagged, one warning for the pair
+  CHECK(v.modes[3].lightly_damped);
+  CHECK(v.modes[4].lightly_damped);
+  CHECK(v.warnings.size() == 1);
+  CHECK(any_contains(v.warnings, "lightly damped (damping ratio 0.00499994)"));
 }
 
 TEST_CASE("the verdict examines check_modes roots beyond the placed ones", "[design][verdict]") {
@@ -105,12 +142,12 @@ TEST_CASE("the verdict examines check_modes roots beyond the placed ones", "[des
     INFO("check_modes " << check_modes << ": " << result.message);
     REQUIRE(result.status == Status::converged);
     CHECK(checked_root_count(spec) == 2 + check_modes);
-    CHECK(result.higher_modes_certified);
+    CHECK(result.higher_modes_certified());
     // a conjugate pair cut by the count is completed (RootSearchOptions::count)
-    CHECK(result.higher_modes.size() >= static_cast<std::size_t>(2 + check_modes));
-    CHECK(result.higher_modes.size() <= static_cast<std::size_t>(3 + check_modes));
+    CHECK(result.higher_modes().size() >= static_cast<std::size_t>(2 + check_modes));
+    CHECK(result.higher_modes().size() <= static_cast<std::size_t>(3 + check_modes));
     int placed = 0;
-    for (const auto& m : result.higher_modes) placed += m.placed ? 1 : 0;
+    for (const auto& m : result.higher_modes()) placed += m.placed ? 1 : 0;
     CHECK(placed == 2);
   }
 }
@@ -124,7 +161,7 @@ TEST_CASE("runaway gains: no stable design for the floppy arm at |s| = 4.2", "[d
   const auto result = design(paper_plant(), spec);
   INFO(result.message);
   for (const auto& f : result.verdict.failures) INFO(f);
-  CHECK_FALSE(result.specification_met);
+  CHECK_FALSE(result.specification_met());
   CHECK((result.verdict.targets_met == false || result.verdict.stable == false || result.verdict.targets_dominant == false));
   CHECK(std::isfinite(result.position_gain));
   CHECK(std::isfinite(result.velocity_gain));
@@ -146,7 +183,7 @@ TEST_CASE("the exact method is a design of its own, judged the same way", "[desi
   REQUIRE(result.exact.has_value());
   CHECK(result.method == DesignMethod::exact);
   CHECK(result.position_gain == result.exact->gains.position_gain);
-  CHECK(result.specification_met);
+  CHECK(result.specification_met());
   // more than two targets: no closed form, refused naming the field
   spec.targets = {{-1.36, 1.36}, {-3.0, 0.0}, {-4.0, 0.0}};
   spec.model_order = 4;
@@ -177,15 +214,15 @@ TEST_CASE("property: the loop finds every design the exact solution shows feasib
                      << "), exact " << exact.gains.message);
         if (exact.gains.status == Status::converged && exact.verdict.specification_met) {
           ++feasible;
-          CHECK(result.specification_met);
-          if (result.specification_met) {
+          CHECK(result.specification_met());
+          if (result.specification_met()) {
             ++found;
             CHECK(result.position_gain == Approx(exact.gains.position_gain).epsilon(1e-5));
             CHECK(result.velocity_gain == Approx(exact.gains.velocity_gain).epsilon(1e-5));
           }
         } else {
           ++infeasible;
-          CHECK_FALSE(result.specification_met);
+          CHECK_FALSE(result.specification_met());
         }
       }
     }

@@ -66,7 +66,10 @@ TEST_CASE("the analysis report JSON has every documented field at full precision
     CHECK(ev[i].at("re").get<double>() == s.real());
     CHECK(ev[i].at("im").get<double>() == s.imag());
     CHECK(ev[i].at("natural_frequency").get<double>() == std::abs(s));
-    CHECK(ev[i].at("damping_ratio").get<double>() == damping_ratio(s));
+    if (const auto zeta = damping_ratio(s))
+      CHECK(ev[i].at("damping_ratio").get<double>() == *zeta);
+    else
+      CHECK(ev[i].at("damping_ratio").is_null());
     CHECK(ev[i].at("residual").get<double>() == r.roots.roots[i].residual);
   }
   const auto& c = j.at("certificate");
@@ -106,12 +109,15 @@ TEST_CASE("natural frequency and damping ratio", "[io][report]") {
     const complex s(-b / 2, std::sqrt(4 * c - b * b) / 2);
     INFO("omega " << omega << " zeta " << zeta << ": s = " << s);
     CHECK(std::abs(natural_frequency(s) - omega) <= 4e-15 * omega);
-    CHECK(std::abs(damping_ratio(s) - zeta) <= 1e-14 * zeta);
-    CHECK(std::abs(damping_ratio(std::conj(s)) - zeta) <= 1e-14 * zeta);  // either member of the pair
+    REQUIRE(damping_ratio(s).has_value());
+    REQUIRE(damping_ratio(std::conj(s)).has_value());
+    CHECK(std::abs(*damping_ratio(s) - zeta) <= 1e-14 * zeta);
+    CHECK(std::abs(*damping_ratio(std::conj(s)) - zeta) <= 1e-14 * zeta);  // either member of the pair
   }
-  CHECK(damping_ratio({2, 0}) == -1);
-  CHECK(std::signbit(damping_ratio({-0.0, 1})) == false);  // undamped: 0, not -0
-  CHECK(std::isnan(damping_ratio({0, 0})));
+  CHECK(damping_ratio({2, 0}) == -1.0);  // a genuine unstable real root, not a sentinel
+  REQUIRE(damping_ratio({-0.0, 1}).has_value());
+  CHECK(std::signbit(*damping_ratio({-0.0, 1})) == false);  // undamped: 0, not -0
+  CHECK_FALSE(damping_ratio({0, 0}).has_value());            // s = 0: no damping ratio
   nlohmann::ordered_json e;
   eigenvalue_to_json(e, complex(0, 0), 0.0);
   CHECK(e.at("damping_ratio").is_null());  // undefined at s = 0: null, not NaN

@@ -62,7 +62,7 @@ StudyRow run(const Plant& plant, DesignSpec spec, const FitOptions& fit, const s
   row.milliseconds = times[times.size() / 2];
   row.iterations = static_cast<int>(result.iterations.size()) - 1;
   row.status = to_string(result.status);
-  row.met = result.specification_met;
+  row.met = result.specification_met();
   row.accuracy = result.iterations[0].relative_error;
   for (const auto& it : result.iterations) row.accuracy = std::min(row.accuracy, it.relative_error);
   // the plant each update modelled: the first is the plant as given, whose zeros (if any) are

@@ -275,7 +275,7 @@ TEST_CASE("residue route: Table 4-2 through the design loop", "[design][paper][r
       CHECK(to_svd <= 5e-6);
     }
     std::printf("  largest |residue - paper| %.2e, fit residual of the last update %.1e\n", worst, result.iterations.back().fit_residual);
-    CHECK(result.specification_met);
+    CHECK(result.specification_met());
     CHECK(result.dominant_placed);
   }
 }

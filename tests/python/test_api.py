@@ -294,6 +294,27 @@ def test_reprs_and_strings() -> None:
     pole = complex(-zeta * omega, omega * np.sqrt(1 - zeta**2))
     assert fa.natural_frequency(pole) == pytest.approx(omega, rel=4e-15)
     assert fa.damping_ratio(pole.conjugate()) == pytest.approx(zeta, rel=1e-14)
+    assert fa.damping_ratio(0) is None  # s = 0 (a rigid-body mode) has no damping ratio, not a sentinel
+
+
+def test_a_root_at_zero_has_no_damping_ratio_in_the_verdict() -> None:
+    # case 2 on a free joint without gains: the outer link turns freely, a double root at s = 0
+    spec = fa.load_spec(spec_path("case2_free_joint"))
+    check = fa.check_closed_loop(spec.chain, [-1.36 + 1.36j], count=6)
+    assert check.roots.certified
+    modes = check.verdict.modes
+    zero = [m for m in modes if m.eigenvalue == 0]
+    assert len(zero) == 2
+    for m in zero:
+        assert m.damping_ratio is None
+        assert m.unstable and not m.lightly_damped  # (b) catches it, not the light-damping test
+        assert "damping_ratio=None" in repr(m)
+    moving = [m for m in modes if m.eigenvalue != 0]
+    for m in moving:  # the definition: one division and |s| (hypot), to an ulp
+        assert m.damping_ratio == pytest.approx(-m.eigenvalue.real / abs(m.eigenvalue), rel=1e-15, abs=1e-300)
+    # the worst damping ratio is over the roots that have one
+    assert check.worst_damping_ratio == min(m.damping_ratio for m in moving)
+    assert check.smallest_decay_rate == 0.0
 
 
 def test_rigid_body_pairs_in_the_modal_model() -> None:

@@ -66,7 +66,8 @@ def test_every_payload_point_agrees_with_a_single_analyze_run(report: fa.Robustn
             assert abs(eigenvalues[k] - s) <= 1e-8 * abs(s)
             matched.append(eigenvalues[k])
         matched = np.array(matched)
-        assert point.check.worst_damping_ratio == pytest.approx(np.min(-matched.real / np.abs(matched)), abs=1e-8)
+        moving = matched[matched != 0]  # a root at s = 0 has no damping ratio
+        assert point.check.worst_damping_ratio == pytest.approx(np.min(-moving.real / np.abs(moving)), abs=1e-8)
         assert point.check.smallest_decay_rate == pytest.approx(np.min(-matched.real), abs=1e-8)
         # the dominant poles are the analysed roots nearest the targets
         for d in point.check.dominant:

@@ -122,9 +122,12 @@ def test_check_records_agree_with_single_analyze_runs(study: fa.Study, in_proces
         eigenvalues = fa.analyze(fa.spec_from_dict(doc)).roots.values()
         for pole, zeta in zip(record.poles, record.damping):
             assert np.min(np.abs(eigenvalues - pole)) <= 1e-8 * abs(pole)
-            assert zeta == pytest.approx(-pole.real / abs(pole), rel=1e-15)
+            if pole == 0:  # a root at s = 0 has no damping ratio
+                assert zeta is None
+            else:
+                assert zeta == pytest.approx(-pole.real / abs(pole), rel=1e-15)
         assert record.certified and record.found == record.counted
-        assert record.worst_damping_ratio == min(record.damping)
+        assert record.worst_damping_ratio == min(z for z in record.damping if z is not None)
         assert record.smallest_decay_rate == min(-p.real for p in record.poles)
     # at the design point (no payload) the designed gains meet the targets
     assert in_process[0].values == (0.0, 0.0)

@@ -2533,9 +2533,9 @@ class ModeCheck:
     def __repr__(self) -> str:
         ...
     @property
-    def damping_ratio(self) -> float:
+    def damping_ratio(self) -> float | None:
         """
-        -Re(s)/|s| (dimensionless)
+        -Re(s)/|s| (dimensionless); None at s = 0 (a rigid-body mode has no damping ratio)
         """
     @property
     def dominates_targets(self) -> bool:
@@ -2700,22 +2700,22 @@ class DesignResult:
     @property
     def higher_modes(self) -> list[ModeCheck]:
         """
-        list of ModeCheck: every closed-loop eigenvalue the verdict examined (checked_root_count of them)
+        verdict.modes, a list of ModeCheck: every closed-loop eigenvalue the verdict examined (checked_root_count of them)
         """
     @property
     def higher_modes_certified(self) -> bool:
         """
-        whether the closed-loop eigenvalue list is certified (RootSet.certified)
+        verdict.certified: whether the closed-loop eigenvalue list is certified (RootSet.certified)
         """
     @property
     def higher_modes_counted(self) -> int | None:
         """
-        closed-loop roots counted there (RootSet.counted_in_disc; None: unresolved)
+        verdict.counted: closed-loop roots counted there (RootSet.counted_in_disc; None: unresolved)
         """
     @property
     def higher_modes_found(self) -> int:
         """
-        closed-loop roots found in the counting disc
+        verdict.found: closed-loop roots found in the counting disc
         """
     @property
     def iterations(self) -> list[DesignIteration]:
@@ -4055,7 +4055,7 @@ class ClosedLoopCheck:
     @property
     def worst_damping_ratio(self) -> float:
         """
-        min of -Re s/|s| over the roots (dimensionless)
+        min of -Re s/|s| over the roots that have one (dimensionless; a root at s = 0 has none; NaN when no root has one)
         """
 class RobustnessPoint:
     """
@@ -4486,7 +4486,7 @@ def clamped_frequency(chain: Chain, options: SizingOptions = ...) -> NaturalFreq
     -------
     NaturalFrequency
     """
-def damping_ratio(s: complex | typing.SupportsComplex | typing.SupportsFloat | typing.SupportsIndex) -> float:
+def damping_ratio(s: complex | typing.SupportsComplex | typing.SupportsFloat | typing.SupportsIndex) -> float | None:
     """
     Damping ratio ``-Re(s) / |s|``.
     
@@ -4497,8 +4497,8 @@ def damping_ratio(s: complex | typing.SupportsComplex | typing.SupportsFloat | t
     
     Returns
     -------
-    float
-        Dimensionless; NaN at s = 0.
+    float or None
+        Dimensionless; None at s = 0 (a rigid-body mode has no damping ratio).
     """
 @typing.overload
 def design(plant: Plant, spec: DesignSpec, on_iteration: collections.abc.Callable | None = None) -> DesignResult:

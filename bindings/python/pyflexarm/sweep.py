@@ -371,7 +371,8 @@ class SweepRecord:
 
     ``ok`` is False when the point raised (``error`` holds ``"Type: message"``); the other fields
     then keep their defaults. ``specification_met`` and the verdict flags are None for analyze.
-    ``poles`` are the roots found (by |s|), ``damping`` their damping ratios, ``dominant`` the
+    ``poles`` are the roots found (by |s|), ``damping`` their damping ratios (None for a root at
+    s = 0, which has none; ``worst_damping_ratio`` is the smallest of the others), ``dominant`` the
     roots nearest the targets (check and design). ``counted`` is -1 where the library's count
     is None (unresolved), so that the records' counts form an integer array.
     """
@@ -385,7 +386,7 @@ class SweepRecord:
     found: int = 0
     counted: int = -1
     poles: tuple[complex, ...] = ()
-    damping: tuple[float, ...] = ()
+    damping: tuple[float | None, ...] = ()
     dominant: tuple[complex, ...] = ()
     specification_met: bool | None = None
     targets_met: bool | None = None
@@ -421,9 +422,11 @@ def _jsonable(value: Any) -> Any:
     return value
 
 
-def _summary(poles: Sequence[complex]) -> tuple[tuple[float, ...], float, float]:
-    damping = tuple((-p.real / abs(p)) if abs(p) > 0 else -1.0 for p in poles)
-    worst = min(damping) if damping else math.nan
+def _summary(poles: Sequence[complex]) -> tuple[tuple[float | None, ...], float, float]:
+    # a root at s = 0 (a rigid-body mode) has no damping ratio: None, and no part in the worst
+    damping = tuple((-p.real / abs(p)) if abs(p) > 0 else None for p in poles)
+    defined = [z for z in damping if z is not None]
+    worst = min(defined) if defined else math.nan
     decay = min(-p.real for p in poles) if poles else math.nan
     return damping, worst, decay
 
@@ -565,8 +568,8 @@ class SweepResult:
             ``values`` (N, P); ``ok``, ``certified`` and the verdict flags (bool; False where
             unknown); ``found``, ``counted``, ``iterations`` (int); ``worst_damping_ratio``,
             ``smallest_decay_rate``, ``position_gain``, ``velocity_gain`` (float, NaN where
-            unknown); ``poles``, ``dominant`` (complex) and ``damping`` (float), (N, K) padded
-            with NaN.
+            unknown); ``poles``, ``dominant`` (complex) and ``damping`` (float, NaN for a root at
+            s = 0), (N, K) padded with NaN.
         """
         n = len(self.records)
         out: dict[str, np.ndarray] = {
@@ -586,7 +589,7 @@ class SweepResult:
             a = np.full((n, width), np.nan, dtype=dtype)
             for i, r in enumerate(self.records):
                 row = getattr(r, name)
-                a[i, : len(row)] = row
+                a[i, : len(row)] = [np.nan if v is None else v for v in row]
             out[name] = a
         return out
 

@@ -130,11 +130,6 @@ std::optional<ExactDesign<Scalar>> exact_design(const BasicPlant<Scalar>& plant,
 template <class Scalar>
 void conclude(DesignResult<Scalar>& result) {
   const auto& v = result.verdict;
-  result.specification_met = v.specification_met;
-  result.higher_modes_certified = v.certified;
-  result.higher_modes_found = v.found;
-  result.higher_modes_counted = v.counted;
-  result.higher_modes = v.modes;  // every root the verdict examined (checked_root_count)
   result.dominant_placed = v.targets_met && v.targets_dominant;
   for (const auto& f : v.failures) result.warnings.push_back(f);
   for (const auto& w : v.warnings) result.warnings.push_back(w);

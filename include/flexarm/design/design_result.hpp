@@ -85,14 +85,19 @@ struct DesignResult {
   std::vector<Complex<Scalar>> unplaced_targets;
   /// The plant with the final gains closed around it (BasicPlant::with_output_feedback).
   std::optional<BasicPlant<Scalar>> closed_loop_plant;
-  /// The closed loop with the final gains against the targets (design/verdict.hpp).
+  /// The closed loop with the final gains against the targets (design/verdict.hpp). The
+  /// accessors below read it; they hold no state of their own.
   DesignVerdict<Scalar> verdict;
-  bool specification_met = false;                   ///< verdict.specification_met
-  std::vector<ModeCheck<Scalar>> higher_modes;      ///< every closed-loop eigenvalue the verdict examined (checked_root_count), classified
-  /// The certificate of the closed-loop eigenvalue list (RootSet::certified and its counts).
-  bool higher_modes_certified = false;
-  int higher_modes_found = 0;
-  std::optional<int> higher_modes_counted;  ///< nothing when the count was unresolved
+  /// verdict.specification_met
+  bool specification_met() const { return verdict.specification_met; }
+  /// verdict.modes: every closed-loop eigenvalue the verdict examined (checked_root_count), classified
+  const std::vector<ModeCheck<Scalar>>& higher_modes() const { return verdict.modes; }
+  /// verdict.certified: the certificate of the closed-loop eigenvalue list (RootSet::certified)
+  bool higher_modes_certified() const { return verdict.certified; }
+  /// verdict.found: the roots found in the certificate's disc (RootSet::found_in_disc)
+  int higher_modes_found() const { return verdict.found; }
+  /// verdict.counted: the roots counted there (RootSet::counted_in_disc; nothing when unresolved)
+  const std::optional<int>& higher_modes_counted() const { return verdict.counted; }
   bool dominant_placed = false;  ///< the targets are met and no other root dominates them ((a) and (c))
   std::vector<std::string> warnings;
   /// The chain with the final gains folded into its joints (closed_loop_plant's chain; the

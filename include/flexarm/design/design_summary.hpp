@@ -3,7 +3,7 @@
 /// \brief What a design's closed loop does: the mode shapes of its checked modes and the step
 /// summary of a reference step (issue 14, item 3), computed on request, not inside design().
 ///
-/// Mode shapes. The checked modes are the design's `higher_modes` (the lowest
+/// Mode shapes. The checked modes are the design's `higher_modes()` (the lowest
 /// checked_root_count closed-loop eigenvalues in root order, the placed targets among them: what
 /// the verdict reports); one shape per conjugate pair (the member with Im >= 0) and per real root. Each is the
 /// null vector of the closed loop's block system (any output feedback included), normalised as
@@ -106,7 +106,7 @@ struct StepResponseSummary {
 
 template <class Scalar>
 struct DesignSummary {
-  /// One per checked mode with Im >= 0 (DesignResult::higher_modes), in that order.
+  /// One per checked mode with Im >= 0 (DesignResult::higher_modes(), the verdict's modes), in that order.
   std::vector<ModeShape<Scalar>> mode_shapes;
   StepResponseSummary<Scalar> step;
 };
@@ -172,7 +172,7 @@ DesignSummary<Scalar> summarize_design(const DesignResult<Scalar>& result, const
   FLEXARM_CHECK(options.max_points >= 3, "max_points", "must be at least 3");
   DesignSummary<Scalar> out;
   if (result.closed_loop_plant) {
-    for (const auto& m : result.higher_modes)
+    for (const auto& m : result.higher_modes())
       if (m.eigenvalue.imag() >= Scalar(0))
         out.mode_shapes.push_back(detail::closed_loop_mode_shape(*result.closed_loop_plant, m.eigenvalue, options.points_per_beam));
   }

@@ -71,7 +71,9 @@ struct ClosedLoopCheck {
   DesignVerdict<Scalar> verdict;
   /// For each target (conjugates included) the nearest root not yet taken (the dominant poles).
   std::vector<Complex<Scalar>> dominant;
-  /// min over the roots found of -Re s / |s| (dimensionless; NaN when no root was found).
+  /// min over the roots found of -Re s / |s| (dimensionless), over those that have one
+  /// (ModeCheck::damping_ratio: a root at s = 0 has none; it is not stable by the verdict and
+  /// shows in smallest_decay_rate as 0); NaN when no root has one.
   Scalar worst_damping_ratio = std::numeric_limits<Scalar>::quiet_NaN();
   /// min over the roots found of -Re s (1/time): the distance of the slowest root from the
   /// imaginary axis, negative when a root is unstable (NaN when no root was found).
@@ -203,16 +205,13 @@ BasicChain<Scalar> with_element_parameter(const BasicChain<Scalar>& chain, std::
 template <class Scalar>
 ClosedLoopCheck<Scalar> check_closed_loop(const BasicChain<Scalar>& chain, const std::vector<Complex<Scalar>>& targets,
                                           const VerdictOptions<Scalar>& options, const RootSearchOptions<Scalar>& search) {
-  using std::abs;
   ClosedLoopCheck<Scalar> out;
   out.roots = find_eigenvalues(chain, search);
   out.verdict = judge_closed_loop(out.roots, targets, options);
   out.dominant = detail::track(out.roots.roots, targets);
-  for (const auto& r : out.roots.roots) {
-    const Scalar size = abs(r.value);
-    const Scalar zeta = size > Scalar(0) ? -r.value.real() / size : Scalar(-1);
-    out.worst_damping_ratio = detail::nan_min(out.worst_damping_ratio, zeta);
-    out.smallest_decay_rate = detail::nan_min(out.smallest_decay_rate, -r.value.real());
+  for (const auto& m : out.verdict.modes) {  // one per root, in the roots' order
+    if (m.damping_ratio) out.worst_damping_ratio = detail::nan_min(out.worst_damping_ratio, *m.damping_ratio);
+    out.smallest_decay_rate = detail::nan_min(out.smallest_decay_rate, -m.eigenvalue.real());
   }
   return out;
 }

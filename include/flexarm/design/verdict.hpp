@@ -30,7 +30,8 @@ template <class Scalar>
 struct ModeCheck {
   Complex<Scalar> eigenvalue;
   Scalar natural_frequency = 0;   ///< |s|
-  Scalar damping_ratio = 0;       ///< -Re(s) / |s|
+  /// -Re(s) / |s|; nothing for a root at s = 0 (a rigid-body mode), which has no damping ratio
+  std::optional<Scalar> damping_ratio;
   bool placed = false;            ///< meets a target within the tolerance (relative to |target|)
   bool unstable = false;          ///< Re s >= -stability_margin |s|: fails (b)
   bool dominates_targets = false; ///< not placed, below the targets, slower than they are: fails (c)
@@ -95,7 +96,7 @@ DesignVerdict<Scalar> judge_closed_loop(const RootSet<Scalar>& roots, const std:
     ModeCheck<Scalar> m;
     m.eigenvalue = r.value;
     m.natural_frequency = abs(r.value);
-    m.damping_ratio = m.natural_frequency > Scalar(0) ? -r.value.real() / m.natural_frequency : Scalar(-1);
+    if (m.natural_frequency > Scalar(0)) m.damping_ratio = -r.value.real() / m.natural_frequency;
     m.unstable = !(r.value.real() < -options.stability_margin * m.natural_frequency);
     v.modes.push_back(m);
   }
@@ -139,11 +140,13 @@ DesignVerdict<Scalar> judge_closed_loop(const RootSet<Scalar>& roots, const std:
                              detail::number_text(-m.eigenvalue.real()) + " < " +
                              detail::number_text(slowest_decay) + "): it, not the targets, dominates (sec. 4.3.3)");
     }
-    if (m.damping_ratio < options.light_damping) {
+    // A root at s = 0 has no damping ratio and never reaches this test: Re s = 0 is not below
+    // -stability_margin |s| = 0, so it failed (b) as not strictly stable above (`continue`).
+    if (m.damping_ratio && *m.damping_ratio < options.light_damping) {
       m.lightly_damped = true;
       if (upper && !m.dominates_targets)
         v.warnings.push_back("closed-loop mode at " + detail::number_text(m.natural_frequency) +
-                             " rad/s is lightly damped (damping ratio " + detail::number_text(m.damping_ratio) + ")");
+                             " rad/s is lightly damped (damping ratio " + detail::number_text(*m.damping_ratio) + ")");
     }
   }
   if (!v.certified)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,10 @@
 
 namespace flexarm {
 
-/// Natural frequency |s| and damping ratio -Re(s)/|s| (NaN at s = 0, written as null).
+/// Natural frequency |s| and damping ratio -Re(s)/|s| (nothing at s = 0, a rigid-body mode:
+/// written as null).
 double natural_frequency(const complex& s);
-double damping_ratio(const complex& s);
+std::optional<double> damping_ratio(const complex& s);
 
 /// The report as pretty JSON text (indent 2; doubles as the shortest decimal that reads back
 /// to the same double, i.e. at most 17 significant digits; non-finite values as null).
