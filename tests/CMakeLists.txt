@@ -95,7 +95,11 @@ if(FLEXARM_TEST_PCH)
     <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SVD> <catch2/catch.hpp> <flexarm/flexarm.hpp>)
 endif()
 
-catch_discover_tests(flexarm_tests TEST_PREFIX "cpp:" PROPERTIES TIMEOUT 600)
+# --warn NoTests: a test whose name matches no test case fails (exit 2) instead of passing with
+# "No tests ran". catch_discover_tests splits a test case name at a ';' (a CMake list), and the
+# pieces match nothing: eight test cases named with a ';' had passed that way without running
+# (found in the tenth session; one of them failed when run).
+catch_discover_tests(flexarm_tests TEST_PREFIX "cpp:" EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 
 # find_package(flexarm) from an installed tree, by a separate consumer project.
 add_test(NAME consumer:find_package

@@ -229,7 +229,7 @@ TEST_CASE("a failed run leaves an existing output file as it was", "[apps][cli]"
   CHECK(dir.entries() == std::vector<std::string>{"report.json"});
 }
 
-TEST_CASE("command-line errors: exit 2 with one line; --help and --version exit 0", "[apps][cli]") {
+TEST_CASE("command-line errors: exit 2 with one line, --help and --version exit 0", "[apps][cli]") {
   require_binary();
   const std::string spec = quote(kExample.string());
   struct Case {

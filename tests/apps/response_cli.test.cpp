@@ -145,7 +145,7 @@ TEST_CASE("response CLI: the designed case-2 loop's G(j omega) is the exact tran
                                                      << ", G_rate - j omega G_angle " << worst_identity);
 }
 
-TEST_CASE("response CLI: --csv has the JSON's numbers, one row per frequency; the grid from the command line",
+TEST_CASE("response CLI: --csv has the JSON's numbers, one row per frequency, the grid from the command line",
           "[apps][cli][response]") {
   require_binary();
   const std::string spec = shell_quote(kCase2.string());

@@ -537,7 +537,7 @@ TEST_CASE("KNV in real arithmetic (8+ states with the conjugate structure): real
   }
 }
 
-TEST_CASE("a diagonal A: -0 off the diagonal is still diagonal; a non-finite entry anywhere is refused",
+TEST_CASE("a diagonal A: -0 off the diagonal is still diagonal, a non-finite entry anywhere is refused",
           "[control][placement][errors]") {
   CM a = CM::Zero(3, 3), b(3, 1);
   a(0, 0) = complex(-1, 2);

@@ -124,7 +124,7 @@ TEST_CASE("robustness: the payload where the verdict changes is the closed-form 
   for (const auto& p : scan.points) CHECK(p.check.verdict.specification_met == (distance(p.u) <= 0.1));
 }
 
-TEST_CASE("robustness: a tolerance scan moves one parameter; no change, no bisection", "[design][robustness]") {
+TEST_CASE("robustness: a tolerance scan moves one parameter, no change, no bisection", "[design][robustness]") {
   // joint damping 0 .. 0.05 adds to kv: s from J s^2 + (kv + c) s + kp, at most 6.8 % from the
   // target at c = 0.05 (closed form), so all within 10 %
   const Chain nominal = rigid_arm(0.5, 0.01);

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
@@ -344,7 +345,7 @@ TEST_CASE("time response: a rigid body on a damper (a simple pole at s = 0) agai
   CHECK(max_abs_difference(ramp.outputs, 0, r) <= 1e-13 * 2e5);
 }
 
-TEST_CASE("time response: the cantilever against the closed-form modal sum; the remainder's gain", "[time_response]") {
+TEST_CASE("time response: the cantilever against the closed-form modal sum, and the remainder's gain", "[time_response]") {
   const Plant plant = cantilever_plant();
   const double duration = 1.0;  // the quintic move, a little over half the first period 1.79
   const auto t = grid(20, 500);
@@ -432,8 +433,24 @@ TEST_CASE("time response: the cantilever against the closed-form modal sum; the 
     CHECK((ours <= previous / 8 || ours <= 1e-14));
     // the estimate (the ringing of the first omitted terms) is of the size of the error and
     // above it here (measured: the error is 0.5 to 0.85 of it above rounding), and not far above
+    // it, down to the estimate's own rounding floor. The e_j are contour means of
+    // E = G - (the N principal parts) on |s| = rho, so each carries a rounding of a few eps of
+    // S = |e_0| + sum |c_k| / (|lambda_k| - rho) (the terms subtracted) over rho^j; 16 eps S
+    // leaves room for G's evaluation and the subtraction. The estimate weighs e_n .. e_{n+1}
+    // by the jumps of the quintic move's 3rd, 4th and 5th derivatives at both ends (60, 360,
+    // 720 for T = 1) and e_3 by the largest 3rd derivative, 60: at N = 32 that floor is about
+    // 1e-12 (the estimate 2.3e-13, the error 2.4e-14); at N <= 16 the truncation is far above it.
+    double terms_sum = std::abs(expansion.remainder[0](0, 0));
+    const double rho = expansion.remainder_radius;
+    for (const auto& term : expansion.terms)
+      terms_sum += (term.pair ? 2 : 1) * std::abs(term.laurent[0](0, 0)) / (std::abs(term.pole) - rho);
+    const double jumps[3] = {60, 360, 720};  // 3rd, 4th, 5th derivative of the move at its ends
+    double weight = 60 / std::pow(rho, 3);
+    for (int j = 0; j < 3; ++j) weight += 2 * jumps[j] / std::pow(rho, j + 4);
+    const double estimate_floor = 16 * std::numeric_limits<double>::epsilon() * terms_sum * weight;
+    INFO("the estimate's rounding floor " << estimate_floor);
     CHECK(ours <= smooth.error_estimate(0) + 1e-14);
-    CHECK(smooth.error_estimate(0) <= 4 * ours + 1e-13);
+    CHECK(smooth.error_estimate(0) <= 4 * ours + estimate_floor);
     previous = ours;
 
     // a step: the omitted modes ring with sum 4/w^2 cos(w t) (all in phase at t = 0), so the

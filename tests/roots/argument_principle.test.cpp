@@ -147,7 +147,7 @@ TEST_CASE("argument principle counts the roots of a cantilever's characteristic 
   CHECK(n.count == 10);
 }
 
-TEST_CASE("a zero on the contour makes the count unreliable; a zero a hair off it does not", "[roots][argument_principle]") {
+TEST_CASE("a zero on the contour makes the count unreliable, a zero a hair off it does not", "[roots][argument_principle]") {
   SECTION("zero exactly at a sample point") {
     const Polynomial p{{complex(1, 0), complex(-0.2, 0)}};  // s = 1 is the sample at angle 0
     const auto c = count_roots_in_disc<double>(p, complex(0), 1.0, false);

@@ -203,7 +203,7 @@ TEST_CASE("certificate: a joint closed by position-only feedback through the pla
   CHECK_THROWS_WITH(find_eigenvalues(bordered, with(6, Certificate::wittrick_williams)), Catch::Contains("certificate"));
 }
 
-TEST_CASE("certificate: damped chains keep the contour; a forced count on them is refused by name", "[roots][certificate]") {
+TEST_CASE("certificate: damped chains keep the contour, a forced count on them is refused by name", "[roots][certificate]") {
   const Beam half{0.5, 1, 1};
   const std::vector<Chain> damped{
       Chain({half, RotaryJoint{1e-6, 0.05, 0, 0, true}, half}, Boundary::clamped, Boundary::free),  // a joint damper

@@ -148,7 +148,7 @@ TEST_CASE("the headline example of the steel spec", "[sizing][io][paper]") {
   CHECK(angle == Approx(1.788291).epsilon(1e-6));
 }
 
-TEST_CASE("materials in a spec: built-in, overridden, custom; the drive's own", "[sizing][io]") {
+TEST_CASE("materials in a spec: built-in, overridden, custom, the drive's own", "[sizing][io]") {
   auto spec = parse_sizing_spec(with("arm", "material", R"({"base": "steel", "allowable_stress": 1e8})"));
   CHECK(spec.problem.arm.link_material.name == "steel");
   CHECK(spec.problem.arm.link_material.allowable_stress == 1e8);
