@@ -256,6 +256,34 @@ int main(int argc, char** argv) {
   add("plain_determinant_fig41", plain_ns, "ns");
   add("plain_determinant_fig41_per_element", plain_ns / elements, "ns/element");
   add("characteristic_to_plain_ratio", stable_ns / plain_ns, "x");
+  // the same per element on a chain of distinct elements in SI units (issue 13's three-joint
+  // arm: two different links, damped joints, a 14.5 t payload): no identical beams to share
+  // factors, the scaled coordinates left and re-entered at every change of beam and at the mass
+  const Chain si_arm({RotaryJoint{1.5e6, 2e4, 0, 0, true}, Beam{6.4, 3e6, 12}, RotaryJoint{8e5, 1e4, 0, 0, true},
+                      Beam{7.0, 4e6, 16}, RotaryJoint{4e5, 5e3, 0, 0, true}, PointMass{14500, 2e5}},
+                     Boundary::clamped, Boundary::free);
+  const auto si_elements = static_cast<double>(si_arm.size());
+  // |beta| of the links from about 1 to 20 (the exponential branch), as for Fig. 4-1
+  const std::vector<complex> si_points = sample_points(15.0, 5000.0, 64);
+  const double si_stable_ns = 1e9 * median_seconds(settings, [&] {
+    complex s = si_points[next];
+    next = (next + 1) % si_points.size();
+    launder(s);
+    const auto v = characteristic_value(si_arm, s);
+    do_not_optimize(v);
+  });
+  const double si_plain_ns = 1e9 * median_seconds(settings, [&] {
+    complex s = si_points[next];
+    next = (next + 1) % si_points.size();
+    launder(s);
+    const auto v = plain_determinant(si_arm, s);
+    do_not_optimize(v);
+  });
+  add("characteristic_si_arm", si_stable_ns, "ns");
+  add("characteristic_si_arm_per_element", si_stable_ns / si_elements, "ns/element");
+  add("plain_determinant_si_arm", si_plain_ns, "ns");
+  add("plain_determinant_si_arm_per_element", si_plain_ns / si_elements, "ns/element");
+  add("characteristic_si_arm_to_plain_ratio", si_stable_ns / si_plain_ns, "x");
   // one Wittrick-Williams sweep (the count of find_natural_frequencies, without the one-off
   // kinematic analysis of count_natural_frequencies_below) at the same frequencies
   const double sweep_ns = 1e9 * median_seconds(settings, [&] {

@@ -453,3 +453,106 @@ TEMPLATE_TEST_CASE("units: the same chain in other units has the same eigenvalue
   INFO("worst relative difference over all unit systems " << worst << ", bound " << bound);
   CHECK(worst <= bound);
 }
+
+namespace {
+
+// The characteristic function as it was evaluated before the scaled coordinates (issue 13 item
+// 3), kept as a reference: every element applied to the plain minors by its own compound
+// (BasicBeam::apply_compound forms all the factors and both diagonal scalings C2(Q), C2(Q)^{-1}
+// at every beam; no sharing between identical beams, no joint in scaled coordinates, no
+// shortcut for the left end's unit vector), the vector normalised by its largest entry after
+// every element, and D = y_out with the sum of the logarithms of the norms.
+ScaledComplex<double> per_element_characteristic(const Chain& chain, const complex& s) {
+  const auto left = unknown_states(chain.left());
+  const auto right = constrained_states(chain.right());
+  CompoundVector<double> y = CompoundVector<double>::Zero();
+  y(detail::pair_index(left[0], left[1])) = 1.0;
+  double log_scale = 0;
+  for (const auto& e : chain.elements()) {
+    log_scale += apply_compound(e, s, y);
+    const double norm = y.cwiseAbs().maxCoeff();
+    y /= norm;
+    log_scale += std::log(norm);
+  }
+  return {y(detail::pair_index(right[0], right[1])), log_scale};
+}
+
+// Chains that take every path of the propagation: identical beams through joints (damped with
+// feedback, undamped) and directly, a change of beam, a point mass between identical beams
+// (the scaled coordinates are left and re-entered), a joint as the first element (no unit
+// vector at the first beam), a beam as the last one and a lumped element as the last one.
+template <class Scalar>
+std::vector<BasicChain<Scalar>> scaled_path_chains(Boundary left, Boundary right) {
+  using S = Scalar;
+  const BasicBeam<S> a{S(0.3), S(1), S(1)}, b{S(0.25), S(2), S(1.5)};
+  const BasicRotaryJoint<S> damped{S(5), S(0.3), S(0.5), S(0.1), true}, undamped{S(2), S(0), S(0), S(0), true};
+  const BasicPointMass<S> mass{S(0.4), S(0.05)};
+  return {BasicChain<S>({a, damped, a, undamped, a}, left, right),
+          BasicChain<S>({a, a, b, undamped, b, mass, b}, left, right),
+          BasicChain<S>({damped, a, undamped, b, damped}, left, right)};
+}
+
+}  // namespace
+
+TEST_CASE("the scaled-coordinate propagation agrees with the per-element formulation and the long-double product",
+          "[chain][characteristic]") {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  double worst_terms = 0, worst_plain = 0;
+  for (Boundary left : kBoundaries) {
+    for (Boundary right : kBoundaries) {
+      const auto chains = scaled_path_chains<double>(left, right);
+      const auto chains_ld = scaled_path_chains<Real>(left, right);
+      for (std::size_t c = 0; c < chains.size(); ++c) {
+        const Chain& chain = chains[c];
+        const BasicChain<Real>& chain_ld = chains_ld[c];
+        // |beta| of a beam from 1.2 to 40 (the exponential form throughout) at s near the axis,
+        // off it and on the real axis
+        for (double magnitude : {15.0, 40.0, 400.0, 3000.0, 18000.0}) {
+          std::vector<complex> points = sample_s(magnitude);
+          points.push_back(complex(0, magnitude));
+          points.push_back(complex(-magnitude, 0));
+          for (const complex s : points) {
+            const auto d = characteristic(chain, s);
+            const auto v = characteristic_value(chain, s);
+            // the value alone is the same number bit for bit (documented)
+            CHECK(v.mantissa == d.value.mantissa);
+            CHECK(v.log_scale == d.value.log_scale);
+            // against the per-element formulation, in units of the terms' magnitude D_terms =
+            // |D| / eta (the residual's own scale): each evaluation rounds every term by a few
+            // eps per element (<= 7 elements, 8 eps each: 56 eps), and the two log scales carry
+            // |log_scale| eps of absolute error each (D = mantissa e^log_scale)
+            const auto reference = per_element_characteristic(chain, s);
+            const ComplexL diff = to_ld(d.value.mantissa) -
+                                  to_ld(reference.mantissa) * std::exp(Real(reference.log_scale - d.value.log_scale));
+            const double terms = std::abs(d.value.mantissa) / d.relative;  // D_terms e^-log_scale
+            const double in_terms = static_cast<double>(std::abs(diff)) / terms;
+            const double bound = (2 * 56 + 2 * std::abs(d.value.log_scale)) * eps;
+            INFO(to_string(left) << "-" << to_string(right) << " chain " << c << " s = " << s << ": |dD| / D_terms = "
+                                 << in_terms / eps << " eps, bound " << bound / eps << " eps, eta " << d.relative);
+            CHECK(in_terms <= bound);
+            worst_terms = std::max(worst_terms, in_terms / bound);
+            // against the plain product in long double at moderate |s| (the sum of the beams'
+            // |beta| <= 6.6 at |s| = 40: the product loses eps_ld e^(2 sum |beta|) ~ 6e-14 of
+            // its own terms there); D = det P_h times k_eff of every joint
+            if (magnitude <= 40.0) {
+              ComplexL expected = plain_determinant(chain_ld, to_ld(s));
+              for (const auto& e : chain_ld.elements())
+                if (const auto* joint = std::get_if<BasicRotaryJoint<Real>>(&e)) expected *= joint->effective_stiffness(to_ld(s));
+              // in units of D_terms e^log_scale (the samples on the axes may fall near a root,
+              // where the error relative to |D| itself grows like 1 / eta)
+              const double err = static_cast<double>(std::abs(value_ld(d) - expected) /
+                                                     (Real(terms) * std::exp(Real(d.value.log_scale))));
+              INFO("error against the long-double product, in units of D_terms: " << err);
+              // as in the test above: ~1e-14 of rounding, 1e-12 with room
+              CHECK(err <= 1e-12);
+              worst_plain = std::max(worst_plain, err);
+            }
+          }
+        }
+      }
+    }
+  }
+  INFO("worst difference from the per-element formulation, as a fraction of its bound: " << worst_terms
+       << "; worst relative error against the long-double product: " << worst_plain);
+  CHECK(worst_terms <= 1);
+}

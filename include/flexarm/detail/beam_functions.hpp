@@ -11,6 +11,15 @@
 #include "flexarm/detail/tolerances.hpp"
 #include "flexarm/types.hpp"
 
+/// Forces the inlining of the small per-evaluation steps of the characteristic function that GCC
+/// otherwise calls (a call returns a complex in two registers that the caller stores and reloads
+/// as one, a store-forwarding stall). Only for GCC and Clang; elsewhere a plain inline.
+#if defined(__GNUC__) || defined(__clang__)
+#define FLEXARM_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define FLEXARM_HOT_INLINE inline
+#endif
+
 namespace flexarm::detail {
 
 /// Complex arithmetic for the hot loops: the plain formulas, without the inf/nan recovery of the
@@ -88,12 +97,15 @@ inline void cos_sin(Scalar x, Scalar& c, Scalar& s) {
                         w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
       const double hz = 0.5 * z, one_hz = 1.0 - hz;
       const double cr = one_hz + (((1.0 - one_hz) - hz) + z * rc);
-      switch (static_cast<long long>(n) & 3) {
-        case 0: c = cr; s = sr; return;
-        case 1: c = -sr; s = cr; return;
-        case 2: c = -cr; s = -sr; return;
-        default: c = sr; s = -cr; return;
-      }
+      // the quadrant q = n mod 4 without branches (q is as good as random along a search, and
+      // a mispredicted switch cost more than the polynomials): (c, s) = (cr, sr), (-sr, cr),
+      // (-cr, -sr), (sr, -cr) for q = 0..3, by an indexed pick and exact sign factors
+      const long long q = static_cast<long long>(n) & 3;
+      const double pick[2] = {cr, sr};
+      const double a = pick[q & 1], b = pick[(q & 1) ^ 1];
+      c = a * static_cast<double>(1 - ((q + 1) & 2));
+      s = b * static_cast<double>(1 - (q & 2));
+      return;
     }
   }
   c = cos(x);
@@ -215,74 +227,194 @@ struct BeamCompound {
   Scalar e14_4 = 0;
   /// rho = |Re beta| + |Im beta| = max_p Re(sigma_p beta): the log scale taken out
   Scalar rho = 0;
-  /// diagonal of C2(Q)^{-1} / 16 (pairs 2 and 3 share theirs) and of C2(Q), with the factors
-  /// 2 and -2i of rows 1 and 4 of W folded in
-  C in0, in1, in23, in4, in5, out0, out1, out23, out4, out5;
+  /// kappa = beta / L, 1 / kappa, EI and 1 / EI
+  C kappa, inv_kappa;
+  Scalar EI = 1, inv_EI = 1;  // NOLINT: the beam's EI
+  /// after complete(): the diagonals of C2(Q)^{-1} / 16 and of C2(Q) (in_factor, out_factor) as
+  /// (re, im) pairs; plain arrays, left unset before complete() (complex members would be
+  /// zeroed by every construction, a `rep stos` of 192 bytes)
+  Scalar in_parts[12], out_parts[12];
+  C in(int p) const { return {in_parts[2 * p], in_parts[2 * p + 1]}; }
+  C out(int p) const { return {out_parts[2 * p], out_parts[2 * p + 1]}; }
 
   BeamCompound() = default;
-  BeamCompound(const C& beta, Scalar length, Scalar EI) {
+  /// All the factors (apply, and the terms of BeamCompoundTerms).
+  BeamCompound(const C& beta, Scalar length, Scalar stiffness)
+      : BeamCompound(beta, beta / length, stiffness, false) {
+    complete();
+  }
+  /// The exponentials, kappa = beta / L and 1 / kappa only (what apply_unit_to_scaled,
+  /// apply_scaled, apply_joint_scaled and leave_entry need); complete() adds the diagonals of
+  /// C2(Q) and C2(Q)^{-1} that apply_to_scaled and leave use. kappa is passed (the caller has
+  /// it as (mu/EI)^(1/4) sqrt(-i s) without a division).
+  FLEXARM_HOT_INLINE BeamCompound(const C& beta, const C& kappa_, Scalar EI_, bool /*partial*/)
+      : kappa(kappa_), EI(EI_) {
     using std::abs;
     using std::exp;
     const Scalar u = beta.real(), v = beta.imag();
     rho = abs(u) + abs(v);
     // the real part of sigma_p beta - rho is (+-u - |u|) + (+-v - |v|), each bracket 0 or
-    // -2|.|: the moduli are products of 1, exp(-2|u|), exp(-2|v|); the phases +-(u+v), +-(u-v)
-    const Scalar eu = exp(-abs(u)), ev = exp(-abs(v));
+    // -2|.|: the moduli are products of 1, exp(-2|u|), exp(-2|v|); the phases +-(u+v), +-(u-v).
+    // On the imaginary axis of s beta is real (v = 0): one exp and one sincos
+    const Scalar eu = exp(-abs(u)), ev = v == Scalar(0) ? Scalar(1) : exp(-abs(v));
     const Scalar xu = eu * eu, xv = ev * ev;
     const Scalar u_plus = u >= 0 ? Scalar(1) : xu, u_minus = u >= 0 ? xu : Scalar(1);  // exp(+-u - |u|)
     const Scalar v_plus = v >= 0 ? Scalar(1) : xv, v_minus = v >= 0 ? xv : Scalar(1);  // exp(+-v - |v|)
     Scalar ca, sa, cd, sd;
     cos_sin(u + v, ca, sa);
-    cos_sin(u - v, cd, sd);
+    if (v == Scalar(0)) {
+      cd = ca;
+      sd = sa;
+    } else {
+      cos_sin(u - v, cd, sd);
+    }
     e0 = C(u_plus * v_minus * ca, u_plus * v_minus * sa);     // sigma = 1+i:  (u - v) + i (u + v)
     e2 = C(u_plus * v_plus * cd, -(u_plus * v_plus * sd));    // sigma = 1-i:  (u + v) - i (u - v)
     e3 = C(u_minus * v_minus * cd, u_minus * v_minus * sd);   // sigma = -1+i: -(u + v) + i (u - v)
     e5 = C(u_minus * v_plus * ca, -(u_minus * v_plus * sa));  // sigma = -1-i: (v - u) - i (u + v)
     e14_4 = Scalar(4) * (eu * ev);                            // sigma = 0:    exp(-rho)
+    // 1/kappa = conj(kappa) / |kappa|^2 (no complex division)
+    inv_kappa = std::conj(kappa) * (Scalar(1) / (kappa.real() * kappa.real() + kappa.imag() * kappa.imag()));
+    inv_EI = Scalar(1) / EI;
+    const C ei_kappa = kappa * EI;
+    joint01 = ei_kappa * Scalar(2);
+    joint45 = times_i(ei_kappa) * Scalar(0.5);
+  }
 
-    // the pair products of q are (kappa, EI kappa^2, EI kappa^3, EI kappa^3, EI kappa^4,
-    // EI^2 kappa^5); 1/kappa = conj(kappa) / |kappa|^2 (no complex division), and its powers
-    // by products, which stay in range as long as those of kappa do
-    const C k1 = beta / length;
-    const C k2 = mul(k1, k1), k3 = mul(k2, k1), k4 = mul(k2, k2), k5 = mul(k4, k1);
-    const C i1 = std::conj(beta) * (length / (u * u + v * v));
-    const C i2 = mul(i1, i1), i3 = mul(i2, i1), i4 = mul(i2, i2), i5 = mul(i4, i1);
-    const Scalar ie = Scalar(0.0625) / EI;
-    in0 = i1 * Scalar(0.0625);
-    in1 = i2 * ie;
-    in23 = i3 * ie;
-    in4 = i4 * ie;
-    in5 = i5 * (ie / EI);
-    out0 = k1;
-    out1 = k2 * (Scalar(2) * EI);
-    out23 = k3 * EI;
-    out4 = times_i(k4) * (Scalar(-2) * EI);
-    out5 = k5 * (EI * EI);
+  /// The diagonals of C2(Q)^{-1} / 16 and C2(Q) for every pair (in0..out5).
+  void complete() {
+    for (int p = 0; p < 6; ++p) {
+      const C a = in_factor(p), b = out_factor(p);
+      in_parts[2 * p] = a.real();
+      in_parts[2 * p + 1] = a.imag();
+      out_parts[2 * p] = b.real();
+      out_parts[2 * p + 1] = b.imag();
+    }
+  }
+
+  /// Entry p of the diagonal of C2(Q)^{-1} / 16 (pairs 2 and 3 share theirs): the pair products
+  /// of q are (kappa, EI kappa^2, EI kappa^3, EI kappa^3, EI kappa^4, EI^2 kappa^5); the powers
+  /// by products, which stay in range as long as those of kappa do.
+  C in_factor(int p) const {
+    const Scalar ie = Scalar(0.0625) * inv_EI;
+    const C i2 = mul(inv_kappa, inv_kappa);
+    switch (p) {
+      case 0: return inv_kappa * Scalar(0.0625);
+      case 1: return i2 * ie;
+      case 2:
+      case 3: return mul(i2, inv_kappa) * ie;
+      case 4: return mul(i2, i2) * ie;
+      default: return mul(mul(i2, i2), inv_kappa) * (ie * inv_EI);
+    }
+  }
+  /// Entry p of the diagonal of C2(Q), with the factors 2 and -2i of rows 1 and 4 of W folded in.
+  C out_factor(int p) const {
+    const C k2 = mul(kappa, kappa);
+    switch (p) {
+      case 0: return kappa;
+      case 1: return k2 * (Scalar(2) * EI);
+      case 2:
+      case 3: return mul(k2, kappa) * EI;
+      case 4: return times_i(mul(k2, k2)) * (Scalar(-2) * EI);
+      default: return mul(mul(k2, k2), kappa) * (EI * EI);
+    }
   }
 
   /// y <- exp(-rho) C2(T) y
   void apply(CompoundVector<Scalar>& y) const {
+    apply_to_scaled(y);
+    leave(y);
+  }
+
+  /// The scaled coordinates of the exponential form: y = C2(Q) r with the factors 2 and -2i of
+  /// rows 1 and 4 of W folded in (out0..out5). Consecutive elements that act simply on r
+  /// (an identical beam, a joint) keep the vector in these coordinates, which saves the two
+  /// diagonal scalings C2(Q) and C2(Q)^{-1} between them (12 complex products per element).
+  ///
+  /// y <- r of exp(-rho) C2(T) y: apply() without the final scaling by C2(Q).
+  void apply_to_scaled(CompoundVector<Scalar>& y) const {
     // C2(Q)^{-1} / 16; W^{-1} uses y2, y3 only as y2 + y3 and y3 - y2, which share a factor
-    const C a0 = mul(y(0), in0), a1 = mul(y(1), in1), a4 = mul(y(4), in4), a5 = mul(y(5), in5);
-    const C a_sum = mul(y(2) + y(3), in23), a_diff = mul(y(3) - y(2), in23);
-    // 16 W^{-1}, times the exponentials
+    const C in23 = in(2);
+    core(y, mul(y(0), in(0)), mul(y(1), in(1)), mul(y(2) + y(3), in23), mul(y(3) - y(2), in23), mul(y(4), in(4)),
+         mul(y(5), in(5)));
+  }
+
+  /// y = e_p (the left end's unit vector) -> r of exp(-rho) C2(T) e_p: one factor of
+  /// C2(Q)^{-1} instead of six (no complete() needed).
+  void apply_unit_to_scaled(int p, CompoundVector<Scalar>& r) const {
+    const C f = in_factor(p), zero(Scalar(0), Scalar(0));
+    core(r, p == 0 ? f : zero, p == 1 ? f : zero, p == 2 || p == 3 ? f : zero, p == 2 ? -f : p == 3 ? f : zero,
+         p == 4 ? f : zero, p == 5 ? f : zero);
+  }
+
+  /// r <- r' of the same beam applied once more: C2(Q)^{-1} C2(Q) / 16 with the folded factors
+  /// is diag(1, 2, 1, 1, -2i, 1) / 16, exact (powers of two), so no product by the powers of
+  /// kappa is needed.
+  void apply_scaled(CompoundVector<Scalar>& r) const {
+    const Scalar sixteenth = Scalar(0.0625), eighth = Scalar(0.125);
+    core(r, r(0) * sixteenth, r(1) * eighth, (r(2) + r(3)) * sixteenth, (r(3) - r(2)) * sixteenth,
+         times_i(r(4)) * (-eighth), r(5) * sixteenth);
+  }
+
+  /// y <- C2(Q) r (the scaling apply_to_scaled leaves out; after complete()).
+  void leave(CompoundVector<Scalar>& r) const {
+    for (int p = 0; p < 6; ++p) r(p) = mul(r(p), out(p));
+  }
+
+  /// Entry p of C2(Q) r alone (no complete() needed).
+  FLEXARM_HOT_INLINE C leave_entry(const CompoundVector<Scalar>& r, int p) const {
+    // constant indices, each entry read by its parts
+    switch (p) {
+      case 0: return mul(C(r(0).real(), r(0).imag()), out_factor(0));
+      case 1: return mul(C(r(1).real(), r(1).imag()), out_factor(1));
+      case 2: return mul(C(r(2).real(), r(2).imag()), out_factor(2));
+      case 3: return mul(C(r(3).real(), r(3).imag()), out_factor(3));
+      case 4: return mul(C(r(4).real(), r(4).imag()), out_factor(4));
+      default: return mul(C(r(5).real(), r(5).imag()), out_factor(5));
+    }
+  }
+
+  /// A rotary joint's k_eff C2(T_joint) = k_eff I + N (BasicRotaryJoint::apply_compound: y0 += y1,
+  /// y4 += y5 after the scaling by k_eff) in the scaled coordinates: N becomes
+  /// r0 += (out1 / out0) r1, r4 += (out5 / out4) r5, with out1 / out0 = 2 EI kappa and
+  /// out5 / out4 = (i / 2) EI kappa.
+  void apply_joint_scaled(const C& k, CompoundVector<Scalar>& r) const {
+    const Scalar kr = k.real(), ki = k.imag();
+    const C r1 = r(1), r5 = r(5);
+    if (ki == Scalar(0)) {  // no damping: a real scaling, as in BasicRotaryJoint::apply_compound
+      for (int p = 0; p < 6; ++p) r(p) *= kr;
+    } else {
+      for (int p = 0; p < 6; ++p) r(p) = C(kr * r(p).real() - ki * r(p).imag(), kr * r(p).imag() + ki * r(p).real());
+    }
+    r(0) += mul(joint01, r1);
+    r(4) += mul(joint45, r5);
+  }
+
+  /// 2 EI kappa and (i / 2) EI kappa (apply_joint_scaled)
+  C joint01, joint45;
+
+ private:
+  /// 16 W^{-1} C2(Q)^{-1} y = (a0, a1, a_sum, a_diff, a4, a5) -> exp(-rho) times the exponentials,
+  /// then W without C2(Q), into r.
+  FLEXARM_HOT_INLINE void core(CompoundVector<Scalar>& r, const C& a0, const C& a1, const C& a_sum, const C& a_diff, const C& a4,
+            const C& a5) const {
     const C big_u = times_one_plus_i(a0 - a5), big_v = times_one_minus_i(a_sum);
     const C x = big_u + big_v, iy = times_i(big_u - big_v);
     const C p = Scalar(2) * (times_i(a4) - a1), q = Scalar(2) * (a1 + times_i(a4));
     const C z0 = mul(p - x, e0), z5 = mul(p + x, e5);
     const C z2 = mul(iy - q, e2), z3 = mul(iy + q, e3);
-    const C z1 = (a_diff - a0 - a5) * e14_4;            // 2 z1 and 2 z4 of the plain product
+    const C z1 = (a_diff - a0 - a5) * e14_4;  // 2 z1 and 2 z4 of the plain product
     const C z4 = times_i(a0 + a_diff + a5) * e14_4;
-    // W, then C2(Q)
+    // W
     const C n05 = z0 - z5, p05 = z0 + z5, t23 = z2 + z3, d32 = z3 - z2;
     const C g = times_one_plus_i(times_i(n05) - t23), h = times_one_plus_i(times_i(t23) - n05);
     const C w_plus = z1 + times_i(z4), w_minus = z1 - times_i(z4);
-    y(0) = mul(g - w_plus, out0);
-    y(1) = mul(d32 - p05, out1);
-    y(2) = mul(h - w_minus, out23);
-    y(3) = mul(h + w_minus, out23);
-    y(4) = mul(p05 + d32, out4);
-    y(5) = mul(-g - w_plus, out5);
+    r(0) = g - w_plus;
+    r(1) = d32 - p05;
+    r(2) = h - w_minus;
+    r(3) = h + w_minus;
+    r(4) = p05 + d32;
+    r(5) = -g - w_plus;
   }
 };
 

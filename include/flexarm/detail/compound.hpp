@@ -26,13 +26,10 @@ namespace flexarm::detail {
 inline constexpr std::array<std::pair<int, int>, 6> kPairs{
     {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 
-/// Position of pair (i, j), i < j, in kPairs.
+/// Position of pair (i, j), i < j, in kPairs (-1 for any other pair): j - 1 + i (5 - i) / 2,
+/// in closed form (the search through kPairs was a loop at run time, once per evaluation).
 constexpr int pair_index(int i, int j) {
-  for (int p = 0; p < 6; ++p)
-    if (kPairs[static_cast<std::size_t>(p)].first == i &&
-        kPairs[static_cast<std::size_t>(p)].second == j)
-      return p;
-  return -1;
+  return (0 <= i && i < j && j <= 3) ? j - 1 + i * (5 - i) / 2 : -1;
 }
 
 /// C2(T)[P][Q] = det T([i,j],[k,l]) for P = (i,j), Q = (k,l).
@@ -128,7 +125,7 @@ void apply_lumped_compound_terms(const TransferMatrix<Scalar>& t, TermVector<Sca
 }
 
 /// The terms of a beam's exponential-form compound (BeamCompound in beam_functions.hpp; BC is
-/// that type): the magnitudes of its factors, and apply() written out as BeamCompound::apply
+/// that type, after its complete()): the magnitudes of its factors, and apply() written out as BeamCompound::apply
 /// with every product and sum replaced by one of magnitudes (a factor 1 +- i counts as 2).
 /// Like the value, the terms carry exp(-rho).
 template <class Scalar>
@@ -140,9 +137,9 @@ struct BeamCompoundTerms {
   template <class BC>
   explicit BeamCompoundTerms(const BC& c)
       : e0(magnitude(c.e0)), e2(magnitude(c.e2)), e3(magnitude(c.e3)), e5(magnitude(c.e5)), e14_4(c.e14_4),
-        in0(magnitude(c.in0)), in1(magnitude(c.in1)), in23(magnitude(c.in23)), in4(magnitude(c.in4)),
-        in5(magnitude(c.in5)), out0(magnitude(c.out0)), out1(magnitude(c.out1)), out23(magnitude(c.out23)),
-        out4(magnitude(c.out4)), out5(magnitude(c.out5)) {}
+        in0(magnitude(c.in(0))), in1(magnitude(c.in(1))), in23(magnitude(c.in(2))), in4(magnitude(c.in(4))),
+        in5(magnitude(c.in(5))), out0(magnitude(c.out(0))), out1(magnitude(c.out(1))), out23(magnitude(c.out(2))),
+        out4(magnitude(c.out(4))), out5(magnitude(c.out(5))) {}
 
   void apply(TermVector<Scalar>& ya) const {
     const Scalar a0 = ya(0) * in0, a1 = ya(1) * in1, a4 = ya(4) * in4, a5 = ya(5) * in5;

@@ -3,8 +3,11 @@
 /// \brief Translational spring (with damper) from a station to the ground.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <string>
 
+#include "flexarm/detail/beam_functions.hpp"
 #include "flexarm/detail/compound.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
@@ -29,8 +32,18 @@ struct BasicTranslationalSpring {
     return t;
   }
 
+  /// y <- C2(T) y. T = I + c E_{V,-w}, c = -(k + d s), so with Y' = T Y T^T written out
+  ///   y4 -= c y0,  y5 -= c y1
+  /// (two complex products instead of the 6x6 compound). Where |c| exceeds min^(-1/4),
+  /// detail::apply_lumped_compound's scaled product.
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    return detail::apply_lumped_compound(transfer_matrix(s), y);
+    using std::sqrt;
+    const Complex<Scalar> c = -(stiffness + damping * s);  // the entry of transfer_matrix
+    const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+    if (!(detail::magnitude(c) <= limit)) return detail::apply_lumped_compound(transfer_matrix(s), y);
+    y(4) -= detail::mul(c, y(0));
+    y(5) -= detail::mul(c, y(1));
+    return Scalar(0);
   }
 };
 

@@ -3,6 +3,8 @@
 /// \brief Massless rigid link, and a rigid body with mass and inertia.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "flexarm/detail/compound.hpp"
@@ -29,8 +31,23 @@ struct BasicRigidLink {
     return t;
   }
 
+  /// y <- C2(T) y. T = I + l (E_{-w,psi} + E_{M,V}), so with Y' = T Y T^T written out
+  ///   y1 += l (y2 + y3) + l^2 y4,  y2 += l y4,  y3 += l y4
+  /// (the old y's on the right): real scalings instead of the 6x6 compound. A length beyond
+  /// min^(-1/4) goes through detail::apply_lumped_compound's scaled product.
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    return detail::apply_lumped_compound(transfer_matrix(s), y);
+    return apply_link(length, s, y);
+  }
+
+  static Scalar apply_link(Scalar l, const Complex<Scalar>& s, CompoundVector<Scalar>& y) {
+    using std::sqrt;
+    const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+    if (!(l <= limit)) return detail::apply_lumped_compound(BasicRigidLink{l}.transfer_matrix(s), y);
+    const Complex<Scalar> y2 = y(2), y3 = y(3), y4 = y(4);
+    y(1) += (y2 + y3) * l + y4 * (l * l);
+    y(2) = y2 + y4 * l;
+    y(3) = y3 + y4 * l;
+    return Scalar(0);
   }
 };
 
@@ -58,8 +75,13 @@ struct BasicRigidBody {
            BasicRigidLink<Scalar>::matrix(center_offset);
   }
 
+  /// y <- C2(T) y as the three factors of T in turn (C2 of a product is the product of the
+  /// C2s): Link(e), the point mass, Link(l - e), each written out.
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    return detail::apply_lumped_compound(transfer_matrix(s), y);
+    Scalar log_scale = BasicRigidLink<Scalar>::apply_link(center_offset, s, y);
+    log_scale += BasicPointMass<Scalar>{mass, inertia}.apply_compound(s, y);
+    log_scale += BasicRigidLink<Scalar>::apply_link(length - center_offset, s, y);
+    return log_scale;
   }
 };
 
