@@ -227,9 +227,9 @@ struct BeamCompound {
   Scalar e14_4 = 0;
   /// rho = |Re beta| + |Im beta| = max_p Re(sigma_p beta): the log scale taken out
   Scalar rho = 0;
-  /// kappa = beta / L, 1 / kappa, EI and 1 / EI
+  /// kappa = beta / L, 1 / kappa, the beam's EI and 1 / EI
   C kappa, inv_kappa;
-  Scalar EI = 1, inv_EI = 1;  // NOLINT: the beam's EI
+  Scalar EI = 1, inv_EI = 1;
   /// after complete(): the diagonals of C2(Q)^{-1} / 16 and of C2(Q) (in_factor, out_factor) as
   /// (re, im) pairs; plain arrays, left unset before complete() (complex members would be
   /// zeroed by every construction, a `rep stos` of 192 bytes)
