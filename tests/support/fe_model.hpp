@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -219,8 +220,18 @@ namespace fe_detail {
 /// the imaginary part (the order of flexarm::RootSet).
 template <class Scalar>
 std::vector<std::complex<Scalar>> finite_eigenvalues(const Matrix<Scalar>& a, const Matrix<Scalar>& b) {
-  Eigen::GeneralizedEigenSolver<Matrix<Scalar>> solver(a, b, false);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge");
+  // Eigen's RealQZ takes a random shift (std::rand) when an eigenvalue has not split after 24
+  // iterations, so without a seed of its own its convergence depends on what drew from
+  // std::rand before it in the process: a pencil with infinite eigenvalues converged when its
+  // test ran alone and not in the full run. Each attempt starts from a fixed seed, and a few
+  // seeds are tried (the shifts change the eigenvalues only by rounding, not whether they are right).
+  Eigen::GeneralizedEigenSolver<Matrix<Scalar>> solver;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::srand(seed);
+    solver.compute(a, b, false);
+    if (solver.info() == Eigen::Success) break;
+  }
+  if (solver.info() != Eigen::Success) throw std::runtime_error("fe_model: QZ did not converge (8 seeds of its random shifts tried)");
   std::vector<std::complex<Scalar>> out;
   for (Eigen::Index i = 0; i < a.rows(); ++i) {
     const std::complex<Scalar> alpha = solver.alphas()(i);
