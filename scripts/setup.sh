@@ -2,6 +2,8 @@
 # Installs what flexarm needs on a fresh Debian machine (idempotent: installs only what is missing).
 #   scripts/setup.sh        the C++ side and the Python side
 #   scripts/setup.sh cpp    the C++ side only (what scripts/run_example.sh needs: no Python at all)
+#   scripts/setup.sh debs   every Debian package of the first form, no virtual environment
+#                           (scripts/test.sh: it makes the venv in the background)
 #   Debian: a C++17 compiler, CMake, Eigen 3.4, nlohmann-json, Catch2 2.13, clang + its runtime
 #           (libFuzzer and the sanitizers); for the Python side (the test command) also Ninja,
 #           python3-venv and python3-dev
@@ -17,13 +19,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
 case "$what" in
-  all|cpp) ;;
-  *) echo "usage: scripts/setup.sh [cpp]" >&2; exit 2 ;;
+  all|cpp|debs) ;;
+  *) echo "usage: scripts/setup.sh [cpp|debs]" >&2; exit 2 ;;
 esac
 
 debs=(g++ cmake make libeigen3-dev nlohmann-json3-dev catch2 clang libclang-rt-14-dev)
 # ninja-build: the test command's generator (scripts/test.sh: it keeps both cores busy)
-[ "$what" = all ] && debs+=(ninja-build python3-venv python3-dev)
+[ "$what" != cpp ] && debs+=(ninja-build python3-venv python3-dev)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -34,8 +36,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
-if [ "$what" = cpp ]; then
-  echo "setup: C++ dependencies present"
+if [ "$what" != all ]; then
+  echo "setup: Debian packages present ($what)"
   exit 0
 fi
 

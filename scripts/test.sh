@@ -42,13 +42,26 @@ stage() {
 wants() { [[ "$skip" != *" $1 "* ]]; }
 
 mkdir -p build
-./scripts/setup.sh
+# The Debian packages first (apt takes one lock at a time); the virtual environment and its
+# Python packages in the background: mostly downloads, which the C++ build need not wait for.
+# The Python stage waits for them (log: build/setup-python.log).
+./scripts/setup.sh debs
 venv=${FLEXARM_VENV:-build/venv}
 PY="$venv/bin/python"
 # every Python package goes into the venv: a pip that is not in one refuses to install
 export PIP_REQUIRE_VIRTUALENV=1 PIP_DISABLE_PIP_VERSION_CHECK=1
-"$PY" -c "import sys; assert sys.prefix != sys.base_prefix, sys.prefix" ||
-  { echo "test: $PY is not a virtual environment" >&2; exit 1; }
+./scripts/setup.sh >build/setup-python.log 2>&1 &
+setup_pid=$!
+# setup_done: waits (once) for the venv's set-up; stops the command with its log when it failed
+setup_done() {
+  if [ -n "$setup_pid" ]; then
+    wait "$setup_pid" || { cat build/setup-python.log; echo "test: scripts/setup.sh failed (log above)" >&2; exit 1; }
+    setup_pid=""
+    tail -n 1 build/setup-python.log
+    "$PY" -c "import sys; assert sys.prefix != sys.base_prefix, sys.prefix" ||
+      { echo "test: $PY is not a virtual environment" >&2; exit 1; }
+  fi
+}
 
 debian_pid=""
 if wants debian-python && wants python && [ -x /usr/bin/python3 ]; then
@@ -156,6 +169,7 @@ fi
 
 if wants python; then
   stage "Python: pip install . (venv $venv) and pytest (with stubtest)"
+  setup_done
   # no build isolation: setup.sh installed scikit-build-core and pybind11, nothing is fetched here;
   # -Werror as in the C++ release build. The extension links the release build's libflexarm and
   # flexarm::io (FLEXARM_PREBUILT_DIR, see CMakeLists.txt) instead of compiling them again; a
@@ -208,6 +222,7 @@ if [ -n "$debian_pid" ]; then
   PATH=/usr/bin:$PATH ./scripts/run_example.sh
 fi
 
+setup_done  # also when the Python stage was skipped: setup.sh is part of the command
 stage "done"
 echo
 echo "== all tests passed in $(( $(date +%s) - start )) s"
