@@ -15,7 +15,10 @@ option(FLEXARM_TEST_LONG_DOUBLE_DESIGN "Compile and run the design loop in long 
 if(NOT FLEXARM_TEST_LONG_DOUBLE_DESIGN)
   list(REMOVE_ITEM FLEXARM_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/design/long_double.test.cpp)
 endif()
-add_executable(flexarm_tests main.cpp ${FLEXARM_TEST_SOURCES} support/fe_model.cpp)
+# support/fe_model.cpp first: Ninja starts the files in this order, and the FE model is one of the
+# longest (42 s under the sanitizers); listed last, it compiled alone at the end of the sanitizer
+# build for 30 s while the other core had nothing left to do (tenth session's clean runs).
+add_executable(flexarm_tests support/fe_model.cpp main.cpp ${FLEXARM_TEST_SOURCES})
 target_link_libraries(flexarm_tests PRIVATE flexarm::flexarm flexarm::io Catch2::Catch2)
 target_include_directories(flexarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(flexarm_tests PRIVATE

@@ -216,39 +216,26 @@ int main(int argc, char** argv) {
                     Boundary::free);
   const auto elements = static_cast<double>(fig41.size());
   const std::vector<complex> points = sample_points(5.0, 1500.0, 64);
-  std::size_t next = 0;
+  // the median time of one call f(s), each call on the next of the points in turn (laundered, so
+  // that the call is neither hoisted nor folded)
+  const auto per_call_ns = [&settings](const std::vector<complex>& at, auto&& f) {
+    std::size_t next = 0;
+    return 1e9 * median_seconds(settings, [&] {
+      complex s = at[next];
+      next = (next + 1) % at.size();
+      launder(s);
+      const auto v = f(s);
+      do_not_optimize(v);
+    });
+  };
   // the value alone, as the root search evaluates it (characteristic_value); with the sums of
   // the terms' magnitudes for the residual (characteristic, once per accepted root) below
-  const double stable_ns = 1e9 * median_seconds(settings, [&] {
-    complex s = points[next];
-    next = (next + 1) % points.size();
-    launder(s);
-    const auto v = characteristic_value(fig41, s);
-    do_not_optimize(v);
-  });
-  const double with_residual_ns = 1e9 * median_seconds(settings, [&] {
-    complex s = points[next];
-    next = (next + 1) % points.size();
-    launder(s);
-    const auto v = characteristic(fig41, s);
-    do_not_optimize(v);
-  });
-  const double plain_ns = 1e9 * median_seconds(settings, [&] {
-    complex s = points[next];
-    next = (next + 1) % points.size();
-    launder(s);
-    const auto v = plain_determinant(fig41, s);
-    do_not_optimize(v);
-  });
+  const double stable_ns = per_call_ns(points, [&](const complex& s) { return characteristic_value(fig41, s); });
+  const double with_residual_ns = per_call_ns(points, [&](const complex& s) { return characteristic(fig41, s); });
+  const double plain_ns = per_call_ns(points, [&](const complex& s) { return plain_determinant(fig41, s); });
   // small |s| (|beta| < 1 in both beams): the power-series branch, a few % of a search's points
   const std::vector<complex> small_points = sample_points(0.01, 3.0, 64);
-  const double small_ns = 1e9 * median_seconds(settings, [&] {
-    complex s = small_points[next];
-    next = (next + 1) % small_points.size();
-    launder(s);
-    const auto v = characteristic_value(fig41, s);
-    do_not_optimize(v);
-  });
+  const double small_ns = per_call_ns(small_points, [&](const complex& s) { return characteristic_value(fig41, s); });
   add("characteristic_fig41", stable_ns, "ns");
   add("characteristic_fig41_with_residual", with_residual_ns, "ns");
   add("characteristic_fig41_per_element", stable_ns / elements, "ns/element");
@@ -265,20 +252,8 @@ int main(int argc, char** argv) {
   const auto si_elements = static_cast<double>(si_arm.size());
   // |beta| of the links from about 1 to 20 (the exponential branch), as for Fig. 4-1
   const std::vector<complex> si_points = sample_points(15.0, 5000.0, 64);
-  const double si_stable_ns = 1e9 * median_seconds(settings, [&] {
-    complex s = si_points[next];
-    next = (next + 1) % si_points.size();
-    launder(s);
-    const auto v = characteristic_value(si_arm, s);
-    do_not_optimize(v);
-  });
-  const double si_plain_ns = 1e9 * median_seconds(settings, [&] {
-    complex s = si_points[next];
-    next = (next + 1) % si_points.size();
-    launder(s);
-    const auto v = plain_determinant(si_arm, s);
-    do_not_optimize(v);
-  });
+  const double si_stable_ns = per_call_ns(si_points, [&](const complex& s) { return characteristic_value(si_arm, s); });
+  const double si_plain_ns = per_call_ns(si_points, [&](const complex& s) { return plain_determinant(si_arm, s); });
   add("characteristic_si_arm", si_stable_ns, "ns");
   add("characteristic_si_arm_per_element", si_stable_ns / si_elements, "ns/element");
   add("plain_determinant_si_arm", si_plain_ns, "ns");
@@ -286,14 +261,10 @@ int main(int argc, char** argv) {
   add("characteristic_si_arm_to_plain_ratio", si_stable_ns / si_plain_ns, "x");
   // one Wittrick-Williams sweep (the count of find_natural_frequencies, without the one-off
   // kinematic analysis of count_natural_frequencies_below) at the same frequencies
-  const double sweep_ns = 1e9 * median_seconds(settings, [&] {
-    double omega = points[next].imag();
-    next = (next + 1) % points.size();
-    launder(omega);
+  const double sweep_ns = per_call_ns(points, [&](const complex& s) {
     int members = 0, negatives = 0;
-    const bool ok = detail::wittrick_williams_count(fig41, omega, members, negatives);
-    do_not_optimize(ok);
-    do_not_optimize(negatives);
+    const bool ok = detail::wittrick_williams_count(fig41, s.imag(), members, negatives);
+    return ok ? members + negatives : -1;
   });
   add("ww_count_fig41", sweep_ns, "ns");
   add("ww_count_to_characteristic_ratio", sweep_ns / stable_ns, "x");
