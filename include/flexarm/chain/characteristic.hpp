@@ -169,7 +169,7 @@ CharacteristicValue<Scalar> propagate_characteristic(const BasicChain<Scalar>& c
     return true;
   };
   // [min^(1/4), min^(-1/4)] of the type: about 1e+-77 for double
-  const Scalar lo = sqrt(sqrt(std::numeric_limits<Scalar>::min())), hi = Scalar(1) / lo;
+  const Scalar lo = Tolerances<Scalar>::compound_range_low(), hi = Scalar(1) / lo;
   CharacteristicValue<Scalar> early;
   // identical beams (a uniform arm split at joints or masses) share the factors of their
   // compound: the square root, exps and sincos of beta are computed once per s

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/types.hpp"
 
 namespace flexarm::detail {
@@ -57,11 +58,10 @@ template <class Scalar>
 Scalar apply_lumped_compound(const TransferMatrix<Scalar>& t, CompoundVector<Scalar>& y) {
   using std::abs;
   using std::log;
-  using std::sqrt;
   Scalar big = 0;  // |Re| + |Im| >= |t_ij|, and inf or NaN if the entry is
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) big = std::max(big, abs(t(i, j).real()) + abs(t(i, j).imag()));
-  const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+  const Scalar limit = Tolerances<Scalar>::compound_entry_limit();
   if (!(big > limit)) {  // the usual case (and NaN, which then propagates as NaN)
     y = compound2(t) * y;
     return Scalar(0);
@@ -111,7 +111,6 @@ void apply_compound2_terms(const Eigen::Matrix<Scalar, 4, 4>& ta, TermVector<Sca
 /// applies, so that ya and y keep one common scale.
 template <class Scalar>
 void apply_lumped_compound_terms(const TransferMatrix<Scalar>& t, TermVector<Scalar>& ya) {
-  using std::sqrt;
   Eigen::Matrix<Scalar, 4, 4> ta;
   Scalar big = 0;
   for (int i = 0; i < 4; ++i)
@@ -119,7 +118,7 @@ void apply_lumped_compound_terms(const TransferMatrix<Scalar>& t, TermVector<Sca
       ta(i, j) = magnitude(t(i, j));
       big = std::max(big, ta(i, j));
     }
-  const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+  const Scalar limit = Tolerances<Scalar>::compound_entry_limit();
   if (big > limit) ta /= big;
   apply_compound2_terms(ta, ya);
 }

@@ -116,6 +116,15 @@ struct Tolerances {
   /// squares neither overflow nor lose precision); libm's csqrt outside.
   static constexpr Scalar square_range_low() { return power_of_two<Scalar>(-(limits::max_exponent * 225 / 256)); }
   static constexpr Scalar square_range_high() { return power_of_two<Scalar>(limits::max_exponent * 225 / 256); }
+  /// margin: an element's compound is formed from its transfer matrix's entries directly while
+  /// they are at most min^(-1/4) (~1e77 for double), so that its 2x2 minors and their products
+  /// with the propagated vector stay finite; larger entries are scaled first. The same range,
+  /// [min^(1/4), min^(-1/4)], is the one the propagated vector is kept in (chain/characteristic.hpp).
+  static Scalar compound_range_low() {
+    using std::sqrt;
+    return sqrt(sqrt(limits::min()));
+  }
+  static Scalar compound_entry_limit() { return Scalar(1) / compound_range_low(); }
 
   /// accuracy: the power series of the beam functions (and of the time response's phi_k) stops
   /// when a term is below this relative to the sum (a quarter ulp: the sum is then correct to

@@ -9,6 +9,7 @@
 
 #include "flexarm/detail/beam_functions.hpp"
 #include "flexarm/detail/compound.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
 
@@ -37,9 +38,8 @@ struct BasicTranslationalSpring {
   /// (two complex products instead of the 6x6 compound). Where |c| exceeds min^(-1/4),
   /// detail::apply_lumped_compound's scaled product.
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    using std::sqrt;
     const Complex<Scalar> c = -(stiffness + damping * s);  // the entry of transfer_matrix
-    const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+    const Scalar limit = detail::Tolerances<Scalar>::compound_entry_limit();
     if (!(detail::magnitude(c) <= limit)) return detail::apply_lumped_compound(transfer_matrix(s), y);
     y(4) -= detail::mul(c, y(0));
     y(5) -= detail::mul(c, y(1));

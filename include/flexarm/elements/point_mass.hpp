@@ -10,6 +10,7 @@
 
 #include "flexarm/detail/beam_functions.hpp"
 #include "flexarm/detail/compound.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
 
@@ -41,9 +42,8 @@ struct BasicPointMass {
   /// (72) and multiplying it (36). Where |a| or |b| exceeds min^(-1/4) (|s| ~ 1e77 and beyond),
   /// detail::apply_lumped_compound's scaled product, which keeps the minors in range.
   Scalar apply_compound(const Complex<Scalar>& s, CompoundVector<Scalar>& y) const {
-    using std::sqrt;
     const Complex<Scalar> a = -mass * s * s, b = inertia * s * s;  // the entries of transfer_matrix
-    const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+    const Scalar limit = detail::Tolerances<Scalar>::compound_entry_limit();
     const Scalar big = std::max(detail::magnitude(a), detail::magnitude(b));
     if (!(big <= limit)) return detail::apply_lumped_compound(transfer_matrix(s), y);
     const Complex<Scalar> y0 = y(0), y1 = y(1), y4 = y(4);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "flexarm/detail/compound.hpp"
+#include "flexarm/detail/tolerances.hpp"
 #include "flexarm/elements/point_mass.hpp"
 #include "flexarm/errors.hpp"
 #include "flexarm/types.hpp"
@@ -40,8 +41,7 @@ struct BasicRigidLink {
   }
 
   static Scalar apply_link(Scalar l, const Complex<Scalar>& s, CompoundVector<Scalar>& y) {
-    using std::sqrt;
-    const Scalar limit = Scalar(1) / sqrt(sqrt(std::numeric_limits<Scalar>::min()));
+    const Scalar limit = detail::Tolerances<Scalar>::compound_entry_limit();
     if (!(l <= limit)) return detail::apply_lumped_compound(BasicRigidLink{l}.transfer_matrix(s), y);
     const Complex<Scalar> y2 = y(2), y3 = y(3), y4 = y(4);
     y(1) += (y2 + y3) * l + y4 * (l * l);
