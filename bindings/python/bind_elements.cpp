@@ -57,14 +57,24 @@ EI : float
     Bending stiffness (force * length^2).
 mu : float
     Mass per unit length (mass / length).
+damping_time : float
+    Kelvin-Voigt (strain-rate) damping time c (time), default 0 (undamped): the bending moment
+    is ``EI (w'' + c dw''/dt)``, so a mode of frequency omega gets a damping ratio of about
+    ``c omega / 2``. Eigenvalues are then counted only in ``|s| < 1 / (2 c)``.
 )doc")
-      .def(py::init([](double length, double EI, double mu) { return Beam{length, EI, mu}; }), arg("length"), arg("EI"),
-           arg("mu"))
+      .def(py::init([](double length, double EI, double mu, double damping_time) {
+             Beam b{length, EI, mu};
+             b.damping_time = damping_time;
+             return b;
+           }),
+           arg("length"), arg("EI"), arg("mu"), arg("damping_time") = 0.0)
       .def_readwrite("length", &Beam::length, "L (length)")
       .def_readwrite("EI", &Beam::EI, "bending stiffness (force * length^2)")
       .def_readwrite("mu", &Beam::mu, "mass per unit length (mass / length)")
+      .def_readwrite("damping_time", &Beam::damping_time,
+                     "Kelvin-Voigt damping time c (time): EI becomes EI (1 + c s); 0 is undamped")
       .def("beta", &Beam::beta, arg("s"), R"doc(
-The dimensionless beam frequency beta, ``beta^4 = -s^2 L^4 mu / EI`` (sec. 3.2).
+The dimensionless beam frequency beta, ``beta^4 = -s^2 L^4 mu / (EI (1 + c s))`` (sec. 3.2, c = damping_time).
 
 Parameters
 ----------
@@ -74,7 +84,7 @@ s : complex
 Returns
 -------
 complex
-    beta (dimensionless); real and positive on the positive imaginary axis.
+    beta (dimensionless); undamped, real and positive on the positive imaginary axis.
 )doc")
       .def("beta_of", &Beam::beta_of, arg("s"), arg("x"), R"doc(
 beta of a piece of this beam.
@@ -89,7 +99,7 @@ x : float
 Returns
 -------
 complex
-    ``x (mu/EI)^(1/4) sqrt(-i s)`` (dimensionless).
+    ``x (mu/EI)^(1/4) sqrt(-i s) / (1 + c s)^(1/4)`` (dimensionless).
 )doc")
       .def("wavenumber_scale", &Beam::wavenumber_scale, R"doc(
 ``(mu/EI)^(1/4)``, so that ``beta = L (mu/EI)^(1/4) sqrt(-i s)``.
@@ -116,9 +126,13 @@ numpy.ndarray
     4 x 4 complex, acting on ``[-w, psi, M, V]``.
 )doc")
       .def("validate", &Beam::validate, arg("field") = "beam", validate_doc)
-      .def("__eq__", [](const Beam& a, const Beam& b) { return a.length == b.length && a.EI == b.EI && a.mu == b.mu; }, py::is_operator())
+      .def("__eq__", [](const Beam& a, const Beam& b) { return a.length == b.length && a.EI == b.EI && a.mu == b.mu && a.damping_time == b.damping_time; }, py::is_operator())
       .def("__repr__",
-           [](const Beam& b) { return "Beam(" + fields({{"length", b.length}, {"EI", b.EI}, {"mu", b.mu}}) + ")"; });
+           [](const Beam& b) {
+             std::string f = fields({{"length", b.length}, {"EI", b.EI}, {"mu", b.mu}});
+             if (b.damping_time != 0) f += ", " + fields({{"damping_time", b.damping_time}});
+             return "Beam(" + f + ")";
+           });
 
   py::class_<RotaryJoint>(m, "RotaryJoint", R"doc(
 A massless rotary joint: torsional spring, damper, torque actuator and joint feedback.

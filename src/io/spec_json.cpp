@@ -46,8 +46,10 @@ std::string type_field(const json& j, const std::string& pointer) {
 Element parse_element(const json& j, const std::string& p) {
   const std::string type = type_field(j, p);
   if (type == "beam") {
-    const Object o(j, p, {"type", "length", "EI", "mu"});
-    return Beam{o.number("length"), o.number("EI"), o.number("mu")};
+    const Object o(j, p, {"type", "length", "EI", "mu", "damping_time"});
+    Beam b{o.number("length"), o.number("EI"), o.number("mu")};
+    b.damping_time = o.number_or("damping_time", b.damping_time);
+    return b;
   }
   if (type == "joint") {
     const Object o(j, p, {"type", "stiffness", "damping", "position_gain", "velocity_gain", "actuated"});
@@ -321,6 +323,7 @@ J element_json(const Element& e) {
           j["length"] = x.length;
           j["EI"] = x.EI;
           j["mu"] = x.mu;
+          if (x.damping_time != 0) j["damping_time"] = x.damping_time;  // absent: the paper's undamped beam
         } else if constexpr (std::is_same_v<T, RotaryJoint>) {
           j["stiffness"] = x.stiffness;
           j["damping"] = x.damping;

@@ -147,6 +147,7 @@ TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no o
       {"model_order_zero.json", "/design/model_order: must be at least 1"},
       {"nan_string.json", "/chain/0/EI: expected a number, got string \"NaN\""},
       {"negative_element_index.json", "/actuators/0/element: must be at least 0"},
+      {"negative_damping_time.json", "/chain/2/damping_time: must be non-negative"},
       {"negative_length.json", "/chain/0/length: must be positive"},
       {"negative_mu.json", "/chain/2/mu: must be positive"},
       {"negative_stiffness.json", "/chain/1/stiffness: must be non-negative"},
@@ -162,7 +163,7 @@ TEST_CASE("every spec in tests/data/bad: exit 2, one line naming the field, no o
       {"trailing_garbage.json", "@: invalid JSON: line "},
       {"truncated.json", "@: invalid JSON (in /chain/0): line "},
       {"unknown_element_type.json", "/chain/2/type: unknown element type \"bem\""},
-      {"unknown_key.json", "/chain/0/EIx: unknown field (expected type, length, EI, mu)"},
+      {"unknown_key.json", "/chain/0/EIx: unknown field (expected type, length, EI, mu, damping_time)"},
       {"unknown_top_level_key.json", "/desing: unknown field (expected name, chain, boundary, sensors, actuators, analysis, design, robustness, response, simulate)"},
       // the "response" and "simulate" objects are checked with the rest of the spec (io/simulate_spec.hpp)
       {"response_log_from_zero.json", "/response/frequencies/start: must be positive"},

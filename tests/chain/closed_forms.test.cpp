@@ -148,6 +148,94 @@ TEMPLATE_TEST_CASE("first 10 roots of a uniform beam for every pair of boundary 
   }
 }
 
+TEMPLATE_TEST_CASE("damped beams: each mode's roots solve s^2 + c omega_k^2 s + omega_k^2 = 0", "[chain][closed_forms][damped]",
+                   double, long double) {
+  // Kelvin-Voigt damping (EI -> EI (1 + c s)) keeps the mode shapes of a uniform beam and turns
+  // each undamped frequency omega_k (the frequency equation's) into the pair
+  // s = -c omega_k^2 / 2 +- i omega_k sqrt(1 - c^2 omega_k^2 / 4), |s| = omega_k; rigid-body
+  // roots stay at 0. c = 1e-4: the first 10 roots reach omega ~ 1100, damping ratio 0.055,
+  // well inside the count's limit |s| < 1/(2c) = 5000.
+  using S = TestType;
+  const Real c = 1e-4L;
+  const std::vector<BoundaryCase> cases{
+      {"clamped-free", Boundary::clamped, Boundary::free, 0, roots_of(fe::clamped_free)},
+      {"free-free (two rigid-body modes)", Boundary::free, Boundary::free, 4, roots_of(fe::free_free)},
+      {"pinned-pinned", Boundary::pinned, Boundary::pinned, 0, multiples_of_pi(0)},
+  };
+  const int count = 10;
+  for (const auto& bc : cases) {
+    SECTION(bc.name) {
+      BasicBeam<S> beam{S(1), S(1), S(1)};
+      beam.damping_time = S(c);
+      RootSearchOptions<S> options;
+      options.count = count;
+      const auto found = find_eigenvalues(BasicChain<S>({beam}, bc.left, bc.right), options);
+      INFO(bc.name << ": " << found.message);
+      REQUIRE(found.certified);
+      REQUIRE(static_cast<int>(found.roots.size()) == count);
+      std::vector<ComplexL> expected(static_cast<std::size_t>(bc.zeros), ComplexL(0));
+      for (const Real b : bc.betas(count)) {
+        const Real w = b * b;  // L = EI = mu = 1
+        const ComplexL root(-c * w * w / 2, w * std::sqrt(1 - c * c * w * w / 4));
+        expected.push_back(root);
+        expected.push_back(std::conj(root));
+      }
+      expected.resize(static_cast<std::size_t>(count));
+      double worst = 0;
+      for (const auto& e : expected) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& r : found.roots)
+          best = std::min(best, static_cast<double>(std::abs(ComplexL(r.value.real(), r.value.imag()) - e)));
+        if (std::abs(e) == 0) {
+          CHECK(best <= 1e-12);  // the zero roots: deflated exactly
+          continue;
+        }
+        const double err = best / static_cast<double>(std::abs(e));
+        INFO("expected (" << static_cast<double>(e.real()) << ", " << static_cast<double>(e.imag()) << "): error " << err);
+        // as the undamped roots (450 eps): the damping moves each root by a real shift only
+        CHECK(err <= closed_form_tolerance<S>());
+        worst = std::max(worst, err);
+      }
+      INFO("worst relative error " << worst);
+      CHECK(worst <= closed_form_tolerance<S>());
+    }
+  }
+}
+
+TEST_CASE("damped beams: splitting a beam into pieces does not move an eigenvalue", "[chain][closed_forms][damped]") {
+  // The identity T(L1 + L2 + L3) = T(L3) T(L2) T(L1) holds for the damped beam as for the
+  // undamped one; the pieces take the damped compound each (no shared factors), and with a
+  // joint and a tip mass the chain is not a closed form. 12 roots; c = 2e-3 (limit |s| < 250).
+  Beam whole{1.5, 2.0, 0.8};
+  whole.damping_time = 2e-3;
+  Beam a = whole, b = whole, c = whole;
+  a.length = 0.4;
+  b.length = 0.7;
+  c.length = 0.4;
+  const RotaryJoint joint{2.0, 0.0, 0.0, 0.0, true};
+  const PointMass tip{0.3, 0.02};
+  const Chain one({joint, whole, tip}, Boundary::clamped, Boundary::free);
+  const Chain split({joint, a, b, c, tip}, Boundary::clamped, Boundary::free);
+  RootSearchOptions<double> options;
+  options.count = 12;
+  const auto r1 = find_eigenvalues(one, options), r3 = find_eigenvalues(split, options);
+  INFO(r1.message << " / " << r3.message);
+  REQUIRE(r1.certified);
+  REQUIRE(r3.certified);
+  REQUIRE(r1.roots.size() == r3.roots.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < r1.roots.size(); ++k) {
+    const double err = std::abs(r1.roots[k].value - r3.roots[k].value) / std::abs(r1.roots[k].value);
+    INFO("root " << k << ": " << r1.roots[k].value << " against " << r3.roots[k].value);
+    worst = std::max(worst, err);
+    CHECK(r1.roots[k].value.real() < 0);  // every mode is damped
+  }
+  INFO("worst relative difference " << worst);
+  // both are roots to rounding (each ~1e-15 relative); 1e-13 covers the conditioning of the
+  // higher roots, as the undamped splitting identity in characteristic.test.cpp
+  CHECK(worst <= 1e-13);
+}
+
 TEMPLATE_TEST_CASE("beam roots scale as omega = b^2 sqrt(EI/mu) / L^2", "[chain][closed_forms]", double, long double) {
   using S = TestType;
   // Non-unit parameters check the beta of sec. 3.2 (beta^4 = -s^2 L^4 mu / EI) and the scaling

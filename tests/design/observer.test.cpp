@@ -90,65 +90,22 @@ TEST_CASE("an observer on the tip deflection (non-collocated) meets its specific
   }
 }
 
-TEST_CASE("two links with a root strain gauge on each: the poles placed through rank-2 outputs, the spillover reported",
-          "[design][observer][fe]") {
-  // examples/specs/two_link_strain_gauges.json: two motors, both angles and both root bending
-  // moments, no rates. The four sensors read only the two modelled modes' displacements, so the
-  // real modal C (4 x 4) has rank 2 and the observer is placed through two independent output
-  // combinations (place_poles on C^T of rank 2). The loop converges: through a second code path,
-  // the return difference det(I + H(s) G(s)) (H the compensator's 2 x 4 transfer function, G the
-  // exact plant's 4 x 2) is singular at every placed pole, its smallest singular value below
-  // 1e-5 of 1 + |H| |G| (the bound of the tip-deflection case above: poles to the design's 1e-6).
-  // But the compensator destabilises the unmodelled modes near 13.7 and 24.3 rad/s (observer
-  // spillover on an undamped arm). The spec keeps the default check_modes: the verdict examines
-  // the 8 placed poles and 8 roots beyond them (checked_root_count), so it sees them and the
-  // design does not meet its specification. (Before, the default examined max(8 + 2, 8) roots,
-  // two beyond the placed ones, and called this loop "met".)
-  const auto spec = shipped("two_link_strain_gauges");
-  REQUIRE(spec.design->check_modes == DesignSpec{}.check_modes);
-  REQUIRE(spec.plant.outputs() == 4);
-  REQUIRE(spec.plant.inputs() == 2);
-  const auto result = design(spec.plant, *spec.design);
-  INFO(result.message);
-  REQUIRE(result.status == Status::converged);
-  CHECK_FALSE(result.specification_met());
-  CHECK(result.verdict.targets_met);
-  CHECK_FALSE(result.verdict.stable);
-  CHECK(result.higher_modes_certified());
-  REQUIRE(result.compensator);
-  CHECK(result.compensator->states() == 4);
-  std::vector<complex> unstable;
-  for (const auto& m : result.higher_modes())
-    if (m.eigenvalue.real() >= 0 && m.eigenvalue.imag() > 0) unstable.push_back(m.eigenvalue);
-  REQUIRE(unstable.size() == 2);
-  CHECK(result.higher_modes().size() >= 8u + static_cast<std::size_t>(spec.design->check_modes));
-  int placed = 0;
-  for (const auto& m : result.higher_modes()) {
-    if (!m.placed) continue;
-    ++placed;
-    INFO("placed root " << m.eigenvalue);
-    const auto h = result.compensator->evaluate(m.eigenvalue);
-    const ComplexMatrix<double> g = transfer_function(spec.plant, m.eigenvalue);
-    const ComplexMatrix<double> d = ComplexMatrix<double>::Identity(2, 2) + h.gain * g;
-    Eigen::JacobiSVD<ComplexMatrix<double>> svd(d);
-    CHECK(svd.singularValues()(1) <= 1e-5 * (1.0 + h.gain.norm() * g.norm()));
-  }
-  CHECK(placed == 8);  // 4 targets and 4 observer poles, conjugates included
+namespace {
 
-  // Independently of the exact model, the FE closed loop with the same compensator. A gauge at a
-  // link's root, next to a massless joint, reads the moment the joint transmits, so in the FE
-  // model it is k theta + c theta' + d u (k, c the joint's spring and damper, u its motor, d the
-  // feedthrough's sign): no curvature needs to be differentiated. The FE model fixes each joint
-  // vector r only up to sign (tests/support/fe_model.hpp), so the discrete choices (the elbow's
-  // orientation against the shoulder's, each gauge's two signs) are those that match the exact
-  // G at s = 0.5i; their values are the FE model's own, and G_fe must then agree with G to 1e-6
-  // relative (16 elements per beam: the O(h^4) error at 0.5 rad/s is far below that). The FE
-  // closed loop must have a root within 1e-5 relative of each of the 8 placed poles (the design's
-  // 1e-6 and the FE error), and below 30 rad/s its unstable roots must be the exact loop's two,
-  // each within 1e-4 relative (the FE's O(h^4) error in omega at 24 rad/s is ~1e-5).
+/// The strain-gauge arm's FE closed loop with the design's compensator (independent of the
+/// exact model). A gauge at a link's root, next to a massless joint, reads the moment the joint
+/// transmits, so in the FE model it is k theta + c theta' + d u (k, c the joint's spring and
+/// damper, u its motor, d the feedthrough's sign): no curvature needs to be differentiated, and
+/// the beams' Kelvin-Voigt damping does not enter it (it enters the FE damping matrix as c K_e).
+/// The FE model fixes each joint vector r only up to sign (tests/support/fe_model.hpp), so the
+/// discrete choices (the elbow's orientation against the shoulder's, each gauge's two signs) are
+/// those that match the exact G at s = 0.5i; their values are the FE model's own, and G_fe must
+/// then agree with G to 1e-6 relative (16 elements per beam: the O(h^4) error at 0.5 rad/s is
+/// far below that).
+std::vector<complex> fe_strain_gauge_loop(const Plant& plant, const Compensator& cc) {
   using RealMatrix = Eigen::MatrixXd;
   const int epb = 16;
-  const auto& chain = spec.plant.chain();
+  const auto& chain = plant.chain();
   const auto fe = flexarm_test::assemble_fe(chain, epb);
   const Eigen::Index n = fe.M.rows();
   const std::size_t joint_of[2] = {0, 2};
@@ -177,7 +134,7 @@ TEST_CASE("two links with a root strain gauge on each: the poles placed through 
     }
   };
   const complex s0(0.0, 0.5);
-  const ComplexMatrix<double> g0 = transfer_function(spec.plant, s0);
+  const ComplexMatrix<double> g0 = transfer_function(plant, s0);
   const ComplexMatrix<double> dynamic = (s0 * s0 * fe.M + s0 * fe.C + fe.K).cast<complex>();
   const auto fe_g = [&](const RealMatrix& cq, const RealMatrix& cv, const RealMatrix& dm, const RealMatrix& rm) {
     const ComplexMatrix<double> x = dynamic.partialPivLu().solve(rm.cast<complex>());
@@ -205,7 +162,6 @@ TEST_CASE("two links with a root strain gauge on each: the poles placed through 
   INFO("FE transfer function against the exact G at 0.5i: " << best_mismatch << " relative");
   REQUIRE(best_mismatch <= 1e-6);
   // [q, q', x_c]: M q'' = -K q - C q' + R u, u = -C_c x_c, x_c' = A_c x_c + B_c (Cq q + Cv q' + D u)
-  const auto& cc = *result.compensator;
   const Eigen::Index q = cc.A.rows();
   RealMatrix a = RealMatrix::Zero(2 * n + q, 2 * n + q), b = RealMatrix::Identity(2 * n + q, 2 * n + q);
   a.block(0, n, n, n).setIdentity();
@@ -216,7 +172,118 @@ TEST_CASE("two links with a root strain gauge on each: the poles placed through 
   a.block(2 * n, n, q, n) = cc.B * cv;
   a.block(2 * n, 2 * n, q, q) = cc.A - cc.B * dm * cc.C;
   b.block(n, n, n, n) = fe.M;
-  const auto fe_roots = flexarm_test::fe_detail::finite_eigenvalues<double>(a, b);
+  return flexarm_test::fe_detail::finite_eigenvalues<double>(a, b);
+}
+
+/// Through a second code path, the return difference det(I + H(s) G(s)) (H the compensator's
+/// 2 x 4 transfer function, G the exact plant's 4 x 2) is singular at every placed pole: its
+/// smallest singular value below 1e-5 of 1 + |H| |G| (the bound of the tip-deflection case
+/// above: poles to the design's 1e-6). Returns the number of placed poles.
+int check_return_difference_at_placed_poles(const Plant& plant, const DesignResult<double>& result) {
+  int placed = 0;
+  for (const auto& m : result.higher_modes()) {
+    if (!m.placed) continue;
+    ++placed;
+    INFO("placed root " << m.eigenvalue);
+    const auto h = result.compensator->evaluate(m.eigenvalue);
+    const ComplexMatrix<double> g = transfer_function(plant, m.eigenvalue);
+    const ComplexMatrix<double> d = ComplexMatrix<double>::Identity(2, 2) + h.gain * g;
+    Eigen::JacobiSVD<ComplexMatrix<double>> svd(d);
+    CHECK(svd.singularValues()(1) <= 1e-5 * (1.0 + h.gain.norm() * g.norm()));
+  }
+  return placed;
+}
+
+/// The shipped strain-gauge arm with its beams' Kelvin-Voigt damping replaced by c.
+Plant with_beam_damping(const Plant& plant, double c) {
+  std::vector<Element> elements = plant.chain().elements();
+  for (auto& e : elements)
+    if (auto* b = std::get_if<Beam>(&e)) b->damping_time = c;
+  return Plant(Chain(elements, plant.chain().left(), plant.chain().right()), plant.sensors(), plant.actuators());
+}
+
+}  // namespace
+
+TEST_CASE("two links with a root strain gauge on each and 0.2% material damping: the design meets its specification",
+          "[design][observer][fe]") {
+  // examples/specs/two_link_strain_gauges.json: two motors, both angles and both root bending
+  // moments, no rates, beams with Kelvin-Voigt damping time 0.002 s (a damping ratio of
+  // c omega / 2: 0.17 % at 1.7 rad/s, 1.4 % at 13.7 rad/s, the first unmodelled mode). The four
+  // sensors read only the two modelled modes' displacements, so the real modal C (4 x 4) has
+  // rank 2 and the observer is placed through two independent output combinations (place_poles
+  // on C^T of rank 2). The loop converges, the verdict examines the 8 placed poles and
+  // check_modes (8) roots beyond them, certified, and every one is stable.
+  const auto spec = shipped("two_link_strain_gauges");
+  REQUIRE(spec.design->check_modes == DesignSpec{}.check_modes);
+  REQUIRE(spec.plant.outputs() == 4);
+  REQUIRE(spec.plant.inputs() == 2);
+  for (const auto& e : spec.plant.chain().elements())
+    if (const auto* b = std::get_if<Beam>(&e)) REQUIRE(b->damping_time == 0.002);
+  const auto result = design(spec.plant, *spec.design);
+  INFO(result.message);
+  REQUIRE(result.status == Status::converged);
+  CHECK(result.specification_met());
+  CHECK(result.verdict.targets_met);
+  CHECK(result.verdict.stable);
+  CHECK(result.higher_modes_certified());
+  REQUIRE(result.compensator);
+  CHECK(result.compensator->states() == 4);
+  CHECK(result.higher_modes().size() >= 8u + static_cast<std::size_t>(spec.design->check_modes));
+  CHECK(check_return_difference_at_placed_poles(spec.plant, result) == 8);  // 4 targets, 4 observer poles
+
+  // The FE closed loop with the same compensator (the Kelvin-Voigt damping as c K_e) must have a
+  // root within 1e-5 relative of each of the 8 placed poles (the design's 1e-6 and the FE error),
+  // and no root in the right half plane below 60 rad/s (the verdict's 16 examined roots reach
+  // 44.4 rad/s). Its lightly damped roots there are the exact loop's: each examined exact root
+  // has an FE root within 1e-4 relative (the FE's O(h^4) error grows with the frequency:
+  // measured 2.6e-7 at 7.4 rad/s, 5.0e-6 at 24.3 and 2.0e-5 at 44.4).
+  const auto fe_roots = fe_strain_gauge_loop(spec.plant, *result.compensator);
+  std::vector<complex> all_targets = result.targets;
+  all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
+  for (const auto& t : all_targets) {
+    INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
+    CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
+  }
+  for (const auto& z : fe_roots) {
+    if (std::abs(z) >= 60.0) continue;
+    INFO("FE root " << z);
+    CHECK(z.real() < 0);
+  }
+  for (const auto& m : result.higher_modes()) {
+    INFO("exact closed-loop root " << m.eigenvalue << ", nearest FE root at " << nearest_distance(fe_roots, m.eigenvalue));
+    CHECK(nearest_distance(fe_roots, m.eigenvalue) <= 1e-4 * std::abs(m.eigenvalue));
+  }
+}
+
+TEST_CASE("the undamped strain-gauge arm: the poles placed through rank-2 outputs, the spillover reported",
+          "[design][observer][fe]") {
+  // The same arm without material damping (the paper's undamped beams). The loop still converges
+  // and places all 8 poles, but the compensator destabilises the unmodelled modes near 13.7 and
+  // 24.3 rad/s (observer spillover on an undamped arm). With the default check_modes the verdict
+  // examines the 8 placed poles and 8 roots beyond them (checked_root_count), so it sees them and
+  // the design does not meet its specification. (Before checked_root_count, the default examined
+  // max(8 + 2, 8) roots, two beyond the placed ones, and called this loop "met".)
+  const auto spec = shipped("two_link_strain_gauges");
+  const Plant plant = with_beam_damping(spec.plant, 0.0);
+  const auto result = design(plant, *spec.design);
+  INFO(result.message);
+  REQUIRE(result.status == Status::converged);
+  CHECK_FALSE(result.specification_met());
+  CHECK(result.verdict.targets_met);
+  CHECK_FALSE(result.verdict.stable);
+  CHECK(result.higher_modes_certified());
+  REQUIRE(result.compensator);
+  std::vector<complex> unstable;
+  for (const auto& m : result.higher_modes())
+    if (m.eigenvalue.real() >= 0 && m.eigenvalue.imag() > 0) unstable.push_back(m.eigenvalue);
+  REQUIRE(unstable.size() == 2);
+  CHECK(result.higher_modes().size() >= 8u + static_cast<std::size_t>(spec.design->check_modes));
+  CHECK(check_return_difference_at_placed_poles(plant, result) == 8);
+
+  // The FE closed loop must have a root within 1e-5 relative of each of the 8 placed poles, and
+  // below 30 rad/s its unstable roots must be the exact loop's two, each within 1e-4 relative
+  // (the FE's O(h^4) error in omega at 24 rad/s is ~1e-5).
+  const auto fe_roots = fe_strain_gauge_loop(plant, *result.compensator);
   std::vector<complex> all_targets = result.targets;
   all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
   for (const auto& t : all_targets) {

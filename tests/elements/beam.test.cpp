@@ -38,10 +38,11 @@ std::array<ComplexL, 4> closed_forms_ld(ComplexL b) {
 ComplexL to_ld(complex z) { return {z.real(), z.imag()}; }
 
 // The paper's state equation d/dz x = A x (sec. 3.2, with s^2 = -omega^2): x = [-w, psi, M, V].
-Eigen::Matrix<ComplexL, 4, 4> state_matrix(ComplexL s, Real EI, Real mu) {
+// With Kelvin-Voigt damping time c the moment is EI (w'' + c dw''/dt): psi' = M / (EI (1 + c s)).
+Eigen::Matrix<ComplexL, 4, 4> state_matrix(ComplexL s, Real EI, Real mu, Real c = 0) {
   Eigen::Matrix<ComplexL, 4, 4> a = Eigen::Matrix<ComplexL, 4, 4>::Zero();
   a(0, 1) = 1;
-  a(1, 2) = 1 / EI;
+  a(1, 2) = 1.0L / (EI * (1.0L + c * s));
   a(2, 3) = 1;
   a(3, 0) = -mu * s * s;
   return a;
@@ -50,10 +51,10 @@ Eigen::Matrix<ComplexL, 4, 4> state_matrix(ComplexL s, Real EI, Real mu) {
 // T = expm(A L) in long double, an independent route to the transfer matrix. A is balanced
 // first by the real diagonal D = diag(1, k, EI k^2, EI k^3), k = |s|^(1/2) (mu/EI)^(1/4) (the
 // standard diagonal balancing, so that Pade scaling-and-squaring sees entries of one size).
-Eigen::Matrix<ComplexL, 4, 4> expm_transfer_matrix(ComplexL s, Real L, Real EI, Real mu) {
+Eigen::Matrix<ComplexL, 4, 4> expm_transfer_matrix(ComplexL s, Real L, Real EI, Real mu, Real c = 0) {
   const Real k = std::max(Real(1e-3), std::sqrt(std::abs(s)) * std::pow(mu / EI, Real(0.25)));
   const Eigen::Matrix<ComplexL, 4, 1> d(1, k, EI * k * k, EI * k * k * k);
-  const Eigen::Matrix<ComplexL, 4, 4> a = state_matrix(s, EI, mu);
+  const Eigen::Matrix<ComplexL, 4, 4> a = state_matrix(s, EI, mu, c);
   Eigen::Matrix<ComplexL, 4, 4> b = d.asDiagonal() * a * d.cwiseInverse().asDiagonal();
   Eigen::Matrix<ComplexL, 4, 4> e = (b * ComplexL(L)).exp();
   return d.cwiseInverse().asDiagonal() * e * d.asDiagonal();
@@ -267,6 +268,79 @@ TEST_CASE("beam compound: the exponential form equals the minors of T computed i
   // through the exact 6x6 bases W, W^-1 and the scalings Q; 1e-13 is a margin of ~30 over the
   // observed 3e-15 and covers the reference's own ~4e-16.
   CHECK(worst <= 1e-13);
+}
+
+TEST_CASE("damped beam (Kelvin-Voigt): the transfer matrix equals expm(A L) with EI (1 + c s)", "[elements][beam][damped]") {
+  // An independent route: the state equation with psi' = M / (EI (1 + c s)), exponentiated in
+  // long double, against T = D T_EI D^-1 of piece_transfer_matrix (the undamped form at the
+  // damped beta^4, D = diag(1, 1, 1 + c s, 1 + c s)). c = 0.05 puts the singularity at s = -20;
+  // |s| <= 3 keeps |1 + c s| >= 0.85 and |beta| below 3 (the expm reference's range, above).
+  const Real L = 1.3L, EI = 0.7L, mu = 2.1L, c = 0.05L;
+  Beam beam{static_cast<double>(L), static_cast<double>(EI), static_cast<double>(mu)};
+  beam.damping_time = static_cast<double>(c);
+  double worst = 0;
+  for (double magnitude : {0.05, 0.5, 1.0, 1.4, 1.6, 2.2, 3.0}) {
+    for (const complex s : sample_s(magnitude)) {
+      const auto t = beam.transfer_matrix(s).cast<ComplexL>().eval();
+      const auto ref = expm_transfer_matrix(to_ld(s), L, EI, mu, c);
+      const Real k = std::max(Real(1e-3), std::sqrt(std::abs(to_ld(s))) * std::pow(mu / EI, Real(0.25)));
+      const Eigen::Matrix<ComplexL, 4, 1> d(1, k, EI * k * k, EI * k * k * k);
+      const auto tb = (d.asDiagonal() * t * d.cwiseInverse().asDiagonal()).eval();
+      const auto rb = (d.asDiagonal() * ref * d.cwiseInverse().asDiagonal()).eval();
+      worst = std::max(worst, rel_norm_diff(tb, rb));
+    }
+  }
+  INFO("worst balanced relative difference " << worst);
+  // as the undamped test: a few eps per entry, 1 + c s adds one rounding; 1e-14 is the same margin
+  CHECK(worst <= 1e-14);
+  // c = 0 is the paper's beam, bit for bit
+  Beam undamped = beam;
+  undamped.damping_time = 0;
+  const Beam plain{beam.length, beam.EI, beam.mu};
+  for (const complex s : sample_s(2.0)) CHECK((undamped.transfer_matrix(s) - plain.transfer_matrix(s)).norm() == 0.0);
+}
+
+TEST_CASE("damped beam (Kelvin-Voigt): the compound equals the minors of T computed in long double", "[elements][beam][damped]") {
+  // The exponential form of the compound between the scalings by 1 + c s (apply_compound), and
+  // the series form at small |beta|, against compound2 of the long-double T (itself checked
+  // against expm above). c = 0.004: the singularity at s = -250, |s| <= 100 keeps |1 + c s|
+  // >= 0.6; |beta| up to 6.5, where the long-double minors are good to ~4e-17.
+  const double L = 0.9, EI = 1.6, mu = 0.5, c = 0.004;
+  Beam beam{L, EI, mu};
+  beam.damping_time = c;
+  BasicBeam<Real> beam_ld{L, EI, mu};
+  beam_ld.damping_time = c;
+  double worst = 0;
+  for (double magnitude : {0.5, 2.0, 10.0, 40.0, 100.0}) {
+    for (const complex s : sample_s(magnitude)) {
+      for (int p = 0; p < 6; ++p) {
+        CompoundVector<double> y = CompoundVector<double>::Zero();
+        y(p) = 1;
+        y(5 - p) = complex(0.25, -0.5);
+        CompoundVector<Real> y_ld = y.cast<ComplexL>();
+        const double log_scale = beam.apply_compound(s, y);
+        const auto ref = (detail::compound2(beam_ld.transfer_matrix(to_ld(s))) * y_ld).eval();
+        const auto got = (y.cast<ComplexL>() * std::exp(Real(log_scale))).eval();
+        worst = std::max(worst, rel_norm_diff(got, ref));
+      }
+    }
+  }
+  INFO("worst relative difference " << worst);
+  // as the undamped compound (1e-13, observed 3e-15 there): the scalings by 1 + c s are exact up
+  // to one rounding each
+  CHECK(worst <= 1e-13);
+}
+
+TEST_CASE("damped beam: a negative or non-finite damping time is refused, naming the field", "[elements][beam][damped]") {
+  using Catch::Matchers::StartsWith;
+  for (const double c : {-1e-3, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    Beam beam{1.0, 1.0, 1.0};
+    beam.damping_time = c;
+    INFO("damping_time " << c);
+    CHECK_THROWS_WITH(beam.validate("/chain/0"), StartsWith("/chain/0/damping_time: "));
+  }
+  Beam zero{1.0, 1.0, 1.0};
+  CHECK_NOTHROW(zero.validate("/chain/0"));
 }
 
 TEST_CASE("large |beta| (~800): characteristic stays finite, is right, and its roots are right", "[elements][beam]") {

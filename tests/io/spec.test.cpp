@@ -227,7 +227,7 @@ TEST_CASE("optional fields take the defaults of the C++ structs", "[io][spec]") 
 TEST_CASE("bad specs are rejected with the JSON pointer of the offending field", "[io][spec]") {
   const BadCase cases[] = {
       {"unknown key", [](json& j) { j["chain"][0]["EIx"] = j["chain"][0]["EI"]; j["chain"][0].erase("EI"); },
-       "/chain/0/EIx: unknown field (expected type, length, EI, mu)"},
+       "/chain/0/EIx: unknown field (expected type, length, EI, mu, damping_time)"},
       {"unknown top-level key", [](json& j) { j["desing"] = j["design"]; j.erase("design"); },
        "/desing: unknown field (expected name, chain, boundary, sensors, actuators, analysis, design, robustness, response, simulate)"},
       {"unknown joint key", [](json& j) { j["chain"][1]["gain"] = 1; },
@@ -262,7 +262,7 @@ TEST_CASE("bad specs are rejected with the JSON pointer of the offending field",
       {"position on a joint sensor", [](json& j) { j["sensors"][0]["position"] = 0.0; },
        "/sensors/0/position: unknown field (expected type, element, name)"},
       {"key needing escapes", [](json& j) { j["chain"][0]["a/b~c"] = 1; },
-       "/chain/0/a~1b~0c: unknown field (expected type, length, EI, mu)"},
+       "/chain/0/a~1b~0c: unknown field (expected type, length, EI, mu, damping_time)"},
       {"string for a number", [](json& j) { j["chain"][0]["EI"] = "1.0"; }, "/chain/0/EI: expected a number, got string"},
       {"null for a number", [](json& j) { j["chain"][2]["mu"] = nullptr; }, "/chain/2/mu: expected a number, got null"},
       {"boolean for a number", [](json& j) { j["chain"][1]["stiffness"] = true; },

@@ -297,6 +297,31 @@ def test_reprs_and_strings() -> None:
     assert fa.damping_ratio(0) is None  # s = 0 (a rigid-body mode) has no damping ratio, not a sentinel
 
 
+def test_a_damped_beam_from_python_matches_its_closed_form() -> None:
+    # Kelvin-Voigt damping time c: each cantilever mode of frequency omega_k becomes a root of
+    # s^2 + c omega_k^2 s + omega_k^2 = 0 (tests/chain/closed_forms.test.cpp checks 10 of them);
+    # here the binding's keyword, repr, equality and the spec round trip reach the same roots
+    beam = fa.Beam(1.0, 1.0, 1.0, damping_time=2e-3)
+    assert beam.damping_time == 2e-3
+    assert repr(beam) == "Beam(length=1.0, EI=1.0, mu=1.0, damping_time=0.002)"
+    assert beam != fa.Beam(1.0, 1.0, 1.0)
+    found = fa.find_eigenvalues(fa.Chain([beam], "clamped", "free"), count=2)
+    assert found.certified
+    omega = 1.8751040687119611**2  # the first root of 1 + cos b cosh b = 0, squared
+    expected = complex(-2e-3 * omega**2 / 2, omega * np.sqrt(1 - (2e-3 * omega) ** 2 / 4))
+    root = max(found.values(), key=lambda z: z.imag)
+    assert abs(root - expected) <= 1e-14 * abs(expected)  # the roots are right to rounding
+    spec = fa.spec_from_dict(
+        {
+            "name": "damped",
+            "chain": [{"type": "beam", "length": 1.0, "EI": 1.0, "mu": 1.0, "damping_time": 2e-3}],
+            "boundary": {"left": "clamped", "right": "free"},
+        }
+    )
+    assert spec.chain.element(0) == beam
+    assert '"damping_time": 0.002' in fa.spec_to_json(spec)
+
+
 def test_a_root_at_zero_has_no_damping_ratio_in_the_verdict() -> None:
     # case 2 on a free joint without gains: the outer link turns freely, a double root at s = 0
     spec = fa.load_spec(spec_path("case2_free_joint"))

@@ -205,11 +205,14 @@ TEST_CASE("certificate: a joint closed by position-only feedback through the pla
 
 TEST_CASE("certificate: damped chains keep the contour, a forced count on them is refused by name", "[roots][certificate]") {
   const Beam half{0.5, 1, 1};
+  Beam damped_half = half;
+  damped_half.damping_time = 1e-3;  // Kelvin-Voigt: the singularity at s = -1000, far beyond 8 roots
   const std::vector<Chain> damped{
       Chain({half, RotaryJoint{1e-6, 0.05, 0, 0, true}, half}, Boundary::clamped, Boundary::free),  // a joint damper
       Chain({half, RotaryJoint{1e-6, 0, 2.5, 0.7, true}, half}, Boundary::clamped, Boundary::free),  // velocity feedback (case 2)
       Chain({half, TranslationalSpring{1, 0.1}, half}, Boundary::clamped, Boundary::free),           // a damped ground spring
       Chain({half, RotaryJoint{1, 0, -2, 0, true}, half}, Boundary::clamped, Boundary::free),        // a negative joint spring
+      Chain({half, RotaryJoint{1e-6, 0, 0, 0, true}, damped_half}, Boundary::clamped, Boundary::free),  // a damped beam
   };
   for (std::size_t i = 0; i < damped.size(); ++i) {
     INFO("chain " << i);
@@ -230,6 +233,29 @@ TEST_CASE("certificate: damped chains keep the contour, a forced count on them i
   const Chain fig41({half, RotaryJoint{1e-6, 0, 0, 0, true}, half}, Boundary::clamped, Boundary::free);
   auto f = [&fig41](const complex& s) { return characteristic_value(fig41, s); };
   CHECK_THROWS_WITH(find_eigenvalues_of(fig41, f, with(4, Certificate::wittrick_williams)), Catch::Contains("certificate"));
+}
+
+TEST_CASE("certificate: a damped beam's roots are counted only well inside its singularity at s = -1/c", "[roots][certificate]") {
+  // Kelvin-Voigt damping puts an essential singularity at s = -1/c, where infinitely many
+  // overdamped roots accumulate: a disc reaching it would count nonsense. The count is taken in
+  // |s| < 1/(2c) only; past that the search reports "not certified" and says why.
+  Beam beam{1, 1, 1};
+  beam.damping_time = 0.01;  // singularity at -100, counts in |s| < 50
+  const Chain cantilever({beam}, Boundary::clamped, Boundary::free);
+  const ConservativeCheck check = is_conservative(cantilever);
+  CHECK_FALSE(check);
+  CHECK_THAT(check.reason, Catch::Contains("/chain/0/damping_time"));
+  // the first two modes (omega 3.5 and 22.0) fit inside: certified by the contour
+  const auto two = find_eigenvalues(cantilever, with(4, Certificate::automatic));
+  INFO(two.message);
+  CHECK(two.certified);
+  CHECK(two.certificate == Certificate::argument_principle);
+  CHECK(two.radius < 50);
+  // the third (omega 61.7) does not: not certified, and the message names the limit
+  const auto three = find_eigenvalues(cantilever, with(6, Certificate::automatic));
+  INFO(three.message);
+  CHECK_FALSE(three.certified);
+  CHECK_THAT(three.message, Catch::Contains("essential singularity") && Catch::Contains("damping_time"));
 }
 
 TEST_CASE("certificate: seeds do not change the count's roots, whatever they are", "[roots][certificate]") {

@@ -10,6 +10,7 @@
 ///  - each beam is cut into equal Hermite-cubic Euler-Bernoulli elements with the consistent
 ///    mass matrix (mu h / 420 [156 22h 54 -13h; ...]) and stiffness EI / h^3 [12 6h -12 6h; ...];
 ///  - a point mass adds m to the w DOF and J to the theta DOF of its node;
+///  - a beam's Kelvin-Voigt damping time c adds c K_e (to C) in each element;
 ///  - a ground spring/damper adds k (to K) and c (to C) on the w DOF;
 ///  - a rotary joint starts a new theta DOF after it, sharing w, and couples the two rotations
 ///    by (k + kp) and (c + kv) times [1 -1; -1 1] (the feedback u = -(kp theta + kv theta_dot)
@@ -185,6 +186,8 @@ FeMatrices<Scalar> assemble_fe(const flexarm::BasicChain<Scalar>& chain, int ele
         Station<Scalar> next{a.new_dof(), a.new_dof()};
         a.add(Target::stiffness, {st.w, st.theta, next.w, next.theta}, ke);
         a.add(Target::mass, {st.w, st.theta, next.w, next.theta}, me);
+        // Kelvin-Voigt: the moment EI (w'' + c dw''/dt) adds c K_e to the damping matrix
+        if (b->damping_time != Scalar(0)) a.add(Target::damping, {st.w, st.theta, next.w, next.theta}, b->damping_time * ke);
         st = next;
       }
     } else if (const auto* j = std::get_if<flexarm::BasicRotaryJoint<Scalar>>(&e)) {

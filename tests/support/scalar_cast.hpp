@@ -23,7 +23,9 @@ BasicChain<To> chain_cast(const BasicChain<From>& chain) {
         [](const auto& x) -> BasicElement<To> {
           using T = std::decay_t<decltype(x)>;
           if constexpr (std::is_same_v<T, BasicBeam<From>>) {
-            return BasicBeam<To>{To(x.length), To(x.EI), To(x.mu)};
+            BasicBeam<To> b{To(x.length), To(x.EI), To(x.mu)};
+            b.damping_time = To(x.damping_time);
+            return b;
           } else if constexpr (std::is_same_v<T, BasicRotaryJoint<From>>) {
             return BasicRotaryJoint<To>{To(x.stiffness), To(x.damping), To(x.position_gain), To(x.velocity_gain), x.actuated};
           } else if constexpr (std::is_same_v<T, BasicPointMass<From>>) {

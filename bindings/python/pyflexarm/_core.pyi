@@ -212,17 +212,21 @@ class Beam:
         Bending stiffness (force * length^2).
     mu : float
         Mass per unit length (mass / length).
+    damping_time : float
+        Kelvin-Voigt (strain-rate) damping time c (time), default 0 (undamped): the bending moment
+        is ``EI (w'' + c dw''/dt)``, so a mode of frequency omega gets a damping ratio of about
+        ``c omega / 2``. Eigenvalues are then counted only in ``|s| < 1 / (2 c)``.
     """
     __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
     def __eq__(self, other: object) -> bool:
         ...
-    def __init__(self, length: typing.SupportsFloat | typing.SupportsIndex, EI: typing.SupportsFloat | typing.SupportsIndex, mu: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, length: typing.SupportsFloat | typing.SupportsIndex, EI: typing.SupportsFloat | typing.SupportsIndex, mu: typing.SupportsFloat | typing.SupportsIndex, damping_time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __repr__(self) -> str:
         ...
     def beta(self, s: complex | typing.SupportsComplex | typing.SupportsFloat | typing.SupportsIndex) -> complex:
         """
-        The dimensionless beam frequency beta, ``beta^4 = -s^2 L^4 mu / EI`` (sec. 3.2).
+        The dimensionless beam frequency beta, ``beta^4 = -s^2 L^4 mu / (EI (1 + c s))`` (sec. 3.2, c = damping_time).
         
         Parameters
         ----------
@@ -232,7 +236,7 @@ class Beam:
         Returns
         -------
         complex
-            beta (dimensionless); real and positive on the positive imaginary axis.
+            beta (dimensionless); undamped, real and positive on the positive imaginary axis.
         """
     def beta_of(self, s: complex | typing.SupportsComplex | typing.SupportsFloat | typing.SupportsIndex, x: typing.SupportsFloat | typing.SupportsIndex) -> complex:
         """
@@ -248,7 +252,7 @@ class Beam:
         Returns
         -------
         complex
-            ``x (mu/EI)^(1/4) sqrt(-i s)`` (dimensionless).
+            ``x (mu/EI)^(1/4) sqrt(-i s) / (1 + c s)^(1/4)`` (dimensionless).
         """
     def piece_transfer_matrix(self, s: complex | typing.SupportsComplex | typing.SupportsFloat | typing.SupportsIndex, x: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[4, 4]"]:
         """
@@ -310,6 +314,14 @@ class Beam:
         """
     @EI.setter
     def EI(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def damping_time(self) -> float:
+        """
+        Kelvin-Voigt damping time c (time): EI becomes EI (1 + c s); 0 is undamped
+        """
+    @damping_time.setter
+    def damping_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def length(self) -> float:

@@ -194,7 +194,27 @@ CharacteristicValue<Scalar> propagate_characteristic(const BasicChain<Scalar>& c
   // y is still the unit vector e_(first_pair) before the first element
   bool first = true;
   for (const auto& e : chain.elements()) {
-    if (const auto* beam = std::get_if<BasicBeam<Scalar>>(&e)) {
+    const auto* beam = std::get_if<BasicBeam<Scalar>>(&e);
+    if (beam && beam->damping_time != Scalar(0)) {
+      // a damped beam (EI (1 + c s)) takes its own compound, scalings by 1 + c s included, and
+      // shares no factors: the fast path below is the undamped beam's
+      if (scaled) leave();
+      scaled = false;
+      last_beam = nullptr;
+      if constexpr (Terms) {
+        if (beam->uses_series(s)) {
+          apply_lumped_compound_terms(beam->transfer_matrix(s), ya);
+        } else {  // the terms of the undamped form, between the magnitudes of the scalings
+          const Scalar d = abs(beam->loss_factor(s));
+          for (int p = 1; p < 5; ++p) ya(p) /= d;
+          ya(5) /= d * d;
+          BeamCompoundTerms<Scalar>(beam->compound_factors(s)).apply(ya);
+          for (int p = 1; p < 5; ++p) ya(p) *= d;
+          ya(5) *= d * d;
+        }
+      }
+      log_scale += beam->apply_compound(s, y);
+    } else if (beam) {
       const bool same = last_beam && beam->length == last_beam->length && beam->EI == last_beam->EI &&
                         beam->mu == last_beam->mu;
       if (scaled && same) {

@@ -138,6 +138,7 @@ Scalar* parameter_slot(BasicElement<Scalar>& e, const std::string& f) {
           if (f == "length") return &x.length;
           if (f == "EI") return &x.EI;
           if (f == "mu") return &x.mu;
+          if (f == "damping_time") return &x.damping_time;
         } else if constexpr (std::is_same_v<T, BasicRotaryJoint<Scalar>>) {
           if (f == "stiffness") return &x.stiffness;
           if (f == "damping") return &x.damping;

@@ -7,7 +7,9 @@
 /// for conservative chains) can build the same result without including the search.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
@@ -117,6 +119,17 @@ Scalar beta_growth(const BasicChain<Scalar>& chain) {
   for (const auto& e : chain.elements())
     if (const auto* b = std::get_if<BasicBeam<Scalar>>(&e)) g += b->length * pow(b->mu / b->EI, Scalar(0.25));
   return g;
+}
+
+/// Half the distance from the origin to the nearest essential singularity of a damped beam's
+/// functions (s = -1/damping_time; BasicBeam::singular_radius): a count of roots by the
+/// argument principle is taken only in discs smaller than this. Infinite without damped beams.
+template <class Scalar>
+Scalar count_radius_limit(const BasicChain<Scalar>& chain) {
+  Scalar r = std::numeric_limits<Scalar>::infinity();
+  for (const auto& e : chain.elements())
+    if (const auto* b = std::get_if<BasicBeam<Scalar>>(&e)) r = std::min(r, b->singular_radius() / Scalar(2));
+  return r;
 }
 
 /// omega at mode count phi, for a chain of beta_growth g: (pi phi / g)^2; a chain without beams

@@ -135,6 +135,7 @@ class EigenvalueSearch {
         continue;
       }
       if (certify_first(all, n)) return std::move(out_);
+      if (beyond_count_limit_) break;  // more seeds cannot bring the disc back inside the limit
       densify();
     }
     return report_uncertified();
@@ -335,6 +336,13 @@ class EigenvalueSearch {
   /// The first n roots certified by a count in |s| < radius.
   bool certify_first(const std::vector<Root<Scalar>>& all, std::size_t n, Scalar radius) {
     using std::sqrt;
+    if (!(radius < count_limit_)) {  // a damped beam's singularity is near: no count is valid there
+      beyond_count_limit_ = true;
+      out_.radius = radius;
+      out_.found_in_disc = static_cast<int>(n);
+      out_.counted_in_disc = std::nullopt;
+      return false;
+    }
     RootCountOptions<Scalar> count_options;
     // the phase winds once per root inside and about once per pi of beta_total along the arc
     // the arc term is capped before the cast: a radius set by a huge non-beam root (a stiff spring
@@ -372,6 +380,15 @@ class EigenvalueSearch {
     if (static_cast<int>(all.size()) > options_.count) all.resize(static_cast<std::size_t>(options_.count));
     for (const auto& r : all) out_.roots.push_back(with_residual(r));
     out_.status = Status::max_iterations;
+    if (beyond_count_limit_) {
+      out_.message = "not certified: the " + std::to_string(out_.found_in_disc) + " roots need a count in |s| < " +
+                     std::to_string(static_cast<double>(out_.radius)) +
+                     ", beyond half the distance to the essential singularity of a damped beam (s = -1/damping_time = " +
+                     std::to_string(static_cast<double>(-2 * count_limit_)) +
+                     ", where infinitely many overdamped roots accumulate): counts are valid only in |s| < " +
+                     std::to_string(static_cast<double>(count_limit_)) + " (ask for fewer eigenvalues or a smaller damping_time)";
+      return std::move(out_);
+    }
     out_.message = "not certified after " + std::to_string(options_.max_rounds) + " seeding rounds: found " +
                    std::to_string(out_.found_in_disc) + " roots in |s| < " + std::to_string(static_cast<double>(out_.radius)) +
                    ", the argument principle counts " +
@@ -384,6 +401,10 @@ class EigenvalueSearch {
   R& residual_;
   const RootSearchOptions<Scalar>& options_;
   const Scalar g_;
+  /// counts (argument principle) only in |s| < this: half the smallest 1/damping_time of the
+  /// chain's beams (infinite without damped beams), so the contour stays far from s = -1/c
+  const Scalar count_limit_ = count_radius_limit(chain_);
+  bool beyond_count_limit_ = false;
   Scalar omega1_ = 0;
   int zero_multiplicity_ = 0;
   std::vector<Root<Scalar>> found_;   ///< upper half plane and real axis, excluding the origin

@@ -63,7 +63,7 @@ struct ConservativeCheck {
 /// velocity feedback, no negative stiffness), so that all eigenvalues lie on the imaginary axis
 /// and the Wittrick-Williams count applies.
 ///
-/// Qualify: beams, point masses (any m, J), rigid links and rigid bodies, ground springs without
+/// Qualify: undamped beams (damping_time 0), point masses (any m, J), rigid links and rigid bodies, ground springs without
 /// damper, rotary joints with damping + velocity_gain == 0 and stiffness + position_gain >= 0
 /// (0 is a free hinge). Refused: any damper or velocity gain (eigenvalues leave the axis), and a
 /// joint with stiffness + position_gain < 0 (a negative spring can make an eigenvalue real,
@@ -83,6 +83,10 @@ ConservativeCheck is_conservative(const BasicChain<Scalar>& chain, const std::st
                            detail::format_number(j->stiffness + j->position_gain) +
                            ": a negative joint stiffness can give real eigenvalues (s^2 > 0), which a count of "
                            "natural frequencies does not see (use find_eigenvalues)"};
+    } else if (const auto* b = std::get_if<BasicBeam<Scalar>>(&e)) {
+      if (b->damping_time != Scalar(0))
+        return {false, where + "/damping_time = " + detail::format_number(b->damping_time) +
+                           ": a beam's material damping moves the eigenvalues off the imaginary axis (use find_eigenvalues)"};
     } else if (const auto* k = std::get_if<BasicTranslationalSpring<Scalar>>(&e)) {
       if (k->damping != Scalar(0))
         return {false, where + "/damping = " + detail::format_number(k->damping) +
