@@ -194,6 +194,17 @@ int check_return_difference_at_placed_poles(const Plant& plant, const DesignResu
   return placed;
 }
 
+/// An FE root within 1e-5 relative of each target and observer target (the design's 1e-6 and
+/// the FE error).
+void check_fe_roots_at_targets(const DesignResult<double>& result, const std::vector<complex>& fe_roots) {
+  std::vector<complex> all_targets = result.targets;
+  all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
+  for (const auto& t : all_targets) {
+    INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
+    CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
+  }
+}
+
 /// The shipped strain-gauge arm with its beams' Kelvin-Voigt damping replaced by c.
 Plant with_beam_damping(const Plant& plant, double c) {
   std::vector<Element> elements = plant.chain().elements();
@@ -238,12 +249,7 @@ TEST_CASE("two links with a root strain gauge on each and 0.2% material damping:
   // has an FE root within 1e-4 relative (the FE's O(h^4) error grows with the frequency:
   // measured 2.6e-7 at 7.4 rad/s, 5.0e-6 at 24.3 and 2.0e-5 at 44.4).
   const auto fe_roots = fe_strain_gauge_loop(spec.plant, *result.compensator);
-  std::vector<complex> all_targets = result.targets;
-  all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
-  for (const auto& t : all_targets) {
-    INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
-    CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
-  }
+  check_fe_roots_at_targets(result, fe_roots);
   for (const auto& z : fe_roots) {
     if (std::abs(z) >= 60.0) continue;
     INFO("FE root " << z);
@@ -284,12 +290,7 @@ TEST_CASE("the undamped strain-gauge arm: the poles placed through rank-2 output
   // below 30 rad/s its unstable roots must be the exact loop's two, each within 1e-4 relative
   // (the FE's O(h^4) error in omega at 24 rad/s is ~1e-5).
   const auto fe_roots = fe_strain_gauge_loop(plant, *result.compensator);
-  std::vector<complex> all_targets = result.targets;
-  all_targets.insert(all_targets.end(), result.observer_targets.begin(), result.observer_targets.end());
-  for (const auto& t : all_targets) {
-    INFO("target " << t << ", nearest FE root at " << nearest_distance(fe_roots, t));
-    CHECK(nearest_distance(fe_roots, t) <= 1e-5 * std::abs(t));
-  }
+  check_fe_roots_at_targets(result, fe_roots);
   int fe_unstable = 0;
   for (const auto& z : fe_roots)
     if (std::abs(z) < 30.0 && z.real() >= 0 && z.imag() > 0) {
