@@ -35,6 +35,7 @@
 #include "flexarm/control/pole_placement.hpp"
 #include "flexarm/design/design_loop.hpp"
 #include "flexarm/io/spec.hpp"
+#include "flexarm/modes/mode_shape.hpp"
 #include "flexarm/response/time_response.hpp"
 #include "flexarm/response/transfer_function.hpp"
 #include "flexarm/roots/search.hpp"
@@ -467,6 +468,50 @@ int main(int argc, char** argv) {
 
   // ---- Table 4-1 case 2 (flexible: 5 iterations)
   design_line("design_case2", "case2_flexible.json");
+
+  // ---- the modes' readings (mode_readings) that the design loop checks before it iterates, at
+  // the first root of case 2 (17 unknowns) and at the three-joint SI arm's fourth (35, complex):
+  // the dense SVD that counts the modes against the band LU's inverse iteration of a root known
+  // to be simple, and their largest difference (relative to the largest participation)
+  {
+    struct Readings {
+      std::string name, file;
+      std::size_t root;
+    };
+    for (const Readings& r : {Readings{"readings_case2", "case2_flexible.json", 1},
+                              Readings{"readings_three_joint", "three_joint_space_arm.json", 3}}) {
+      const ArmSpec spec = load_spec(std::string(FLEXARM_EXAMPLES_DIR) + "/specs/" + r.file);
+      RootSearchOptions<double> options;
+      options.count = static_cast<int>(r.root) + 2;
+      const auto roots = find_eigenvalues(spec.plant, options);
+      if (roots.roots.size() <= r.root) {
+        std::fprintf(stderr, "flexarm_bench: %s skipped: %zu roots\n", r.name.c_str(), roots.roots.size());
+        continue;
+      }
+      const complex l = roots.roots[r.root].value;
+      ModeReadings<double> svd, band;
+      const double svd_us = 1e6 * median_seconds(settings, [&] {
+        svd = mode_readings(spec.plant, l);
+        do_not_optimize(svd);
+      });
+      const double band_us = 1e6 * median_seconds(settings, [&] {
+        band = mode_readings(spec.plant, l, /*simple=*/true);
+        do_not_optimize(band);
+      });
+      if (svd.participation.cols() != 1) {  // not a simple root: the two routes do not compare
+        std::fprintf(stderr, "flexarm_bench: %s skipped: %d modes at s\n", r.name.c_str(),
+                     static_cast<int>(svd.participation.cols()));
+        continue;
+      }
+      const double scale = std::max(svd.participation.cwiseAbs().maxCoeff(), 1e-300);
+      add(r.name + "_svd", svd_us, "us");
+      add(r.name + "_simple", band_us, "us");
+      add(r.name + "_svd_det_times", 1e3 * svd_us / stable_ns, "det-times");
+      add(r.name + "_simple_det_times", 1e3 * band_us / stable_ns, "det-times");
+      add(r.name + "_simple_to_svd", band_us / svd_us, "x");
+      add(r.name + "_difference", (svd.participation - band.participation).cwiseAbs().maxCoeff() / scale, "relative");
+    }
+  }
 
   // ---- exact time responses (issue 14): the case-2 design's closed loop (joint gains folded
   // into the chain) with the joint angle, the joint rate, the tip deflection and the root

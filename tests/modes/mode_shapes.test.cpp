@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Mode shapes at a repeated eigenvalue (sec. 3.3.3's rank-q step): mode_shapes returns an
-// independent, normalised set, checked against the rigid-body motions each chain allows.
+// independent, normalised set, checked against the rigid-body motions each chain allows; at a
+// simple root mode_readings' band-LU route against its SVD route.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
@@ -9,6 +10,8 @@
 
 #include "flexarm/analysis/analysis.hpp"
 #include "flexarm/modes/mode_shape.hpp"
+#include "flexarm/plant/plant.hpp"
+#include "flexarm/roots/search.hpp"
 
 using namespace flexarm;
 
@@ -148,4 +151,47 @@ TEST_CASE("analyze reports each rigid-body motion once, not the same shape per r
   const auto a = affine_fit(result.modes[0]), b = affine_fit(result.modes[1]);
   CHECK(std::abs(a.a * b.b - a.b * b.a) > 1e-2);
   CHECK(result.modes[2].eigenvalue.imag() == Approx(4.730040744862704 * 4.730040744862704).epsilon(1e-13));
+}
+
+TEST_CASE("at a simple root mode_readings' band-LU route gives the readings of the SVD route", "[modes][readings]") {
+  // Two algorithms for one normalised null vector: inverse iteration on the band LU (simple)
+  // and the dense SVD that counts the modes. A conservative chain on the imaginary axis (a real
+  // block system) and a damped one off it (complex), with joint, deflection and rate sensors and
+  // a torque and a point force. Bound: each route's vector is backward stable, so they agree to
+  // about eps over the block system's second-smallest singular value (relative: 6e-3 to 0.14 at
+  // the paper arm's first three modes), and a rate reading carries |s| on top: measured up to 5.1e-13 (5.7e-12 with
+  // BDCSVD's vectors for the SVD route); 1e-10, while a wrong vector, sign or normalisation
+  // differs by O(1).
+  const Chain conservative({Beam{0.5, 1.0, 1.0}, RotaryJoint{1e-6, 0.0, 0.0, 0.0, true}, Beam{0.5, 1.0, 1.0}},
+                           Boundary::clamped, Boundary::free);
+  const Chain damped({Beam{0.5, 1.0, 1.0}, RotaryJoint{0.01, 0.05, 0.1, 0.1, true}, Beam{0.5, 1.0, 1.0}, PointMass{0.1, 0.001}},
+                     Boundary::clamped, Boundary::free);
+  for (const Chain* chain : {&conservative, &damped}) {
+    const Plant plant(*chain,
+                      {{SensorKind::joint_angle, 1, 0.0, "angle"}, {SensorKind::joint_rate, 1, 0.0, "rate"},
+                       {SensorKind::deflection, 2, 0.25, "mid"}, {SensorKind::slope, 2, 0.5, "tip slope"}},
+                      {{ActuatorKind::joint_torque, 1, 0.0, "motor"}, {ActuatorKind::point_force, 2, 0.5, "tip force"}});
+    RootSearchOptions<double> options;
+    options.count = 8;
+    const auto roots = find_eigenvalues(plant, options);
+    REQUIRE(roots.certified);
+    for (const auto& root : roots.roots) {
+      const auto svd = mode_readings(plant, root.value);
+      const auto band = mode_readings(plant, root.value, /*simple=*/true);
+      REQUIRE(svd.outputs.cols() == 1);
+      REQUIRE(band.outputs.cols() == 1);
+      INFO("s = " << root.value);
+      CHECK(band.residuals[0] < 1e-13);
+      const auto difference = [](const ComplexMatrix<double>& a, const ComplexMatrix<double>& b) {
+        return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+      };
+      INFO("differences " << difference(band.outputs, svd.outputs) << " " << difference(band.displacements, svd.displacements)
+                          << " " << difference(band.participation, svd.participation) << " "
+                          << difference(band.observation, svd.observation));
+      CHECK(difference(band.outputs, svd.outputs) < 1e-10);
+      CHECK(difference(band.displacements, svd.displacements) < 1e-10);
+      CHECK(difference(band.participation, svd.participation) < 1e-10);
+      CHECK(difference(band.observation, svd.observation) < 1e-10);
+    }
+  }
 }

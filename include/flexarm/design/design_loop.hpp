@@ -260,7 +260,7 @@ DesignResult<Scalar> design(const BasicPlant<Scalar>& plant, const BasicDesignSp
     it0.true_poles.push_back(true_roots.roots[static_cast<std::size_t>(k)].value);
   FLEXARM_CHECK(static_cast<int>(it0.true_poles.size()) == spec.model_order, "design/model_order",
                 "the chain has fewer than " << spec.model_order << " eigenvalues");
-  detail::check_controllable(plant, it0.true_poles);
+  detail::check_controllable(plant, it0.true_poles, true_roots.roots);
   std::tie(it0.position_gain, it0.velocity_gain) = detail::joint_gains(current, joint);
   it0.gains = added;
   std::tie(it0.error, it0.relative_error) = detail::target_error(detail::track(true_roots.roots, all_targets), all_targets);

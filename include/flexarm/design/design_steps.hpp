@@ -205,6 +205,17 @@ void for_each_distinct_mode(const std::vector<Complex<Scalar>>& modelled, F&& f)
   }
 }
 
+/// True if `l` is a nonzero root of `roots` with no other root within Tolerances::isolated_root()
+/// of |l|: a simple root, with exactly one mode (mode_readings' `simple`).
+template <class Scalar>
+bool is_isolated_root(const std::vector<Root<Scalar>>& roots, const Complex<Scalar>& l) {
+  using std::abs;
+  if (l == Complex<Scalar>(0)) return false;
+  int near = 0;
+  for (const auto& r : roots) near += abs(r.value - l) <= Tolerances<Scalar>::isolated_root() * abs(l);
+  return near == 1;
+}
+
 /// The rank of a ports x modes readings matrix, singular values above `tolerance`.
 template <class Scalar>
 int readings_rank(const ComplexMatrix<Scalar>& readings, Scalar tolerance) {
@@ -227,10 +238,12 @@ std::string modelled_mode_text(std::size_t k, const Complex<Scalar>& l, int shap
 
 /// Before any iteration: every modelled mode must be movable by the actuators (the rank of
 /// their participation, for repeated modes), or no gain can place it; throws naming the mode.
+/// `roots`: the whole root set the modelled modes come from (which of them are simple).
 template <class Scalar>
-void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled) {
+void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled,
+                        const std::vector<Root<Scalar>>& roots) {
   for_each_distinct_mode(modelled, [&](std::size_t k, const Complex<Scalar>& l) {
-    const auto participation = mode_readings(plant, l).participation;
+    const auto participation = mode_readings(plant, l, is_isolated_root(roots, l)).participation;
     const int shapes = static_cast<int>(participation.cols());
     const int rank = readings_rank<Scalar>(participation, Tolerances<Scalar>::participation());
     if (rank == shapes) return;
@@ -254,9 +267,10 @@ void check_controllable(const BasicPlant<Scalar>& plant, const std::vector<Compl
 /// their observation, for repeated modes: a rigid-body motion needs a displacement sensor), or
 /// no observer can estimate it; throws naming the mode.
 template <class Scalar>
-void check_observable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled) {
+void check_observable(const BasicPlant<Scalar>& plant, const std::vector<Complex<Scalar>>& modelled,
+                      const std::vector<Root<Scalar>>& roots) {
   for_each_distinct_mode(modelled, [&](std::size_t k, const Complex<Scalar>& l) {
-    auto seen = mode_readings(plant, l).observation;
+    auto seen = mode_readings(plant, l, is_isolated_root(roots, l)).observation;
     // a rigid-body motion's position is seen by displacements only: a rate reads 0 there
     if (l == Complex<Scalar>(0))
       for (int i = 0; i < plant.outputs(); ++i)

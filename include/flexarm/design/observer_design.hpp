@@ -160,7 +160,7 @@ ObserverOutcome<Scalar> observer_iterations(const BasicPlant<Scalar>& plant, con
     result.message = std::string("the modal model could not be fitted: ") + e.what();
     return out;
   }
-  check_observable(plant, result.iterations[0].true_poles);
+  check_observable(plant, result.iterations[0].true_poles, out.best_roots.roots);
   if (model.fit_residual > spec.max_fit_residual) {
     result.status = Status::failed;
     result.message = "the modal model does not fit the exact G(s) near its poles (fit residual " +

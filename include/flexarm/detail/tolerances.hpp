@@ -198,6 +198,11 @@ struct Tolerances {
   /// fraction of the largest (at an eigenvalue the null directions sit at ~1e-15, the others,
   /// for two distinct roots even 1e-6 apart, well above 1e-10).
   static constexpr Scalar nullity() { return Scalar(1e-10); }
+  /// margin: a nonzero root with no other root of its set within this fraction of |s| is
+  /// simple, so it has exactly one mode, and its readings skip the SVD that counts the modes
+  /// (mode_readings' `simple`); roots closer than this (and s = 0) keep the SVD. The separation
+  /// nullity() is sure to resolve, by the note above: a closer pair is where the count matters.
+  static constexpr Scalar isolated_root() { return Scalar(1e-6); }
   /// margin: a shape is normalised on its deflection unless that is below this fraction of the
   /// largest state component at every station (zero to rounding: then on its slope).
   static constexpr Scalar vanishing_component() { return Scalar(1e-8); }

@@ -164,12 +164,19 @@ Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> null_space(const 
       a.col(j) *= column_scale(j);
     }
   }
-  // at a real s the matrix of a real chain is real: a real SVD gives a real basis of a repeated
-  // mode's null space (a complex one would mix real motions with arbitrary phases, and a modal
-  // model built on it would not be conjugate-symmetric, so its gains would not be real)
+  // a real matrix takes the real SVD: at a real s for a real chain, and on the imaginary axis
+  // for a conservative one (there A depends on s^2 only). At a real s it gives a real basis of a
+  // repeated mode's null space (a complex one would mix real motions with arbitrary phases, and
+  // a modal model built on it would not be conjugate-symmetric, so its gains would not be real);
+  // on the axis it is the same subspace as the complex SVD's, at less cost
+  // Jacobi, not BDCSVD, although BDCSVD is 1.5 to 4.7 times faster here (17 to 43 unknowns):
+  // at a repeated mode the basis is the SVD's choice, and the multi-input placement follows the
+  // basis; with BDCSVD's the two-motor arm's design with complex targets no longer met its
+  // specification (tests/design/several_inputs.test.cpp). The design's checks take the simple
+  // route of mode_readings instead, which needs no SVD.
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> sv;
   Matrix v_all;
-  if (sys.s().imag() == Scalar(0) && a.imag().isZero(Scalar(0))) {
+  if (a.imag().isZero(Scalar(0))) {
     Eigen::JacobiSVD<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> svd(a.real(), Eigen::ComputeFullV);
     sv = svd.singularValues();
     v_all = svd.matrixV().template cast<Complex<Scalar>>();
@@ -293,17 +300,15 @@ inline SensorKind displacement_kind(SensorKind kind) {
 }
 }  // namespace detail
 
-/// \brief The readings of the plant's sensors and the participation of its actuators in every
-/// independent mode at `lambda` (mode_shapes' basis; one mode at a simple eigenvalue).
-/// \param plant the chain with its p sensors and m actuators
-/// \param lambda an eigenvalue of the chain (1/time)
-/// \return see ModeReadings
+namespace detail {
+/// mode_readings of the null vectors x (columns) of the plant's block system `sys`.
 template <class Scalar>
-ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Complex<Scalar>& lambda) {
+ModeReadings<Scalar> readings_of(const BasicPlant<Scalar>& plant, const BlockSystem<Scalar>& sys,
+                                 const Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>& x,
+                                 std::vector<Scalar> residuals) {
   using std::abs;
-  const auto sys = detail::block_system(plant, lambda, /*with_loads=*/true);
   ModeReadings<Scalar> out;
-  const auto x = detail::null_space(sys, out.residuals);
+  out.residuals = std::move(residuals);
   const int q = static_cast<int>(x.cols()), p = plant.outputs(), m = plant.inputs();
   out.outputs.resize(p, q);
   out.displacements.resize(p, q);
@@ -340,6 +345,32 @@ ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Comple
     }
   }
   return out;
+}
+}  // namespace detail
+
+/// \brief The readings of the plant's sensors and the participation of its actuators in every
+/// independent mode at `lambda` (mode_shapes' basis; one mode at a simple eigenvalue).
+/// \param plant the chain with its p sensors and m actuators
+/// \param lambda an eigenvalue of the chain (1/time)
+/// \param simple true if lambda is known to be a simple root of the characteristic (it appears
+///        once in a certified root set): then exactly one mode exists there (the independent
+///        modes at a root are at most its multiplicity), and it is found by inverse iteration on
+///        the block system's band LU, as mode_outputs does, instead of the dense SVD that counts
+///        the modes (O(n) against O(n^3) in the n unknowns: 17 unknowns for the paper's arm at
+///        its first mode, where the SVD costs as much as a thousand characteristic evaluations)
+/// \return see ModeReadings
+template <class Scalar>
+ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Complex<Scalar>& lambda, bool simple = false) {
+  const auto sys = detail::block_system(plant, lambda, /*with_loads=*/true);
+  std::vector<Scalar> residuals;
+  if (!simple) {
+    const auto x = detail::null_space(sys, residuals);
+    return detail::readings_of(plant, sys, x, std::move(residuals));
+  }
+  residuals.assign(1, Scalar(0));
+  auto v = detail::null_vector<Scalar>(sys, residuals[0]);
+  detail::normalize_mode(sys, v);
+  return detail::readings_of(plant, sys, Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic>(v), std::move(residuals));
 }
 
 }  // namespace flexarm
