@@ -6,7 +6,7 @@
 #   3. the Python package (pip install . into the virtual environment build/venv), its pytest
 #      suite (a skipped test fails the stage: FLEXARM_ALLOW_SKIPS, see tests/python/conftest.py),
 #      which runs mypy's stubtest on the extension's stubs (tests/python/test_stubs.py);
-#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -O1 -g1,
+#   4. the C++ suite again under AddressSanitizer + UndefinedBehaviorSanitizer (Clang, -O1 -g1,
 #      UBSan without its alignment, null and pointer-overflow checks: see build_sanitize;
 #      every test but the find_package consumer, which builds its own project, and the design
 #      loop in long double, tests/design/long_double.test.cpp, whose templates the other design
@@ -98,9 +98,14 @@ export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$jobs}
 # The builds are the same as in the foreground; their stages below wait for them, print the
 # tail of their logs, and stop the command with the whole log when one failed.
 build_sanitize() {
+  # Clang, not GCC: the same sanitizers, and the release stage already builds with GCC (its
+  # warnings as errors), so two compilers see the code. Clang 14 compiles the library's double
+  # instantiations (src/instantiations/double.cpp, the longest file of the build) with these
+  # flags in 259 s of CPU, GCC 12 in 414 s (twelfth session; GCC's front end alone takes 238 s
+  # there, Clang's 62 s). A tree configured with another compiler is made again from scratch.
   # -O1 -g1: ASan's usual level (every access still checked; line tables for the reports) at a
   # third of the compile time of -O2 -g. Only what ctest runs: the tests and the CLI they call.
-  # No -Werror here: GCC 12 reports false -Wmaybe-uninitialized in std::function/std::regex under ASan.
+  # No -Werror here: the release stage has it; sanitizer instrumentation brings its own warnings.
   # Without the long-double design test (its templates run for double here; the release stage
   # compiles and runs it): its longest test file, about 250 s of CPU of some 1600.
   # Three of UBSan's checks are left out: alignment, null and pointer-overflow instrument every
@@ -112,7 +117,11 @@ build_sanitize() {
   # Every other UBSan check stays (integer overflow, shifts, float-cast-overflow, bounds, enum,
   # bool, return, unreachable, ...), and ASan's use-after-scope, which catches Eigen expressions
   # that outlive their temporaries, although dropping it would save another third.
-  cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  if [ -f build/sanitize/CMakeCache.txt ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang' build/sanitize/CMakeCache.txt; then
+    rm -rf build/sanitize
+  fi
+  CXX=clang++ cmake -G "$(generator build/sanitize)" -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DFLEXARM_WERROR=OFF -DFLEXARM_BUILD_APPS=ON -DFLEXARM_SANITIZE=address,undefined \
     -DFLEXARM_SANITIZE_EXCLUDE=alignment,null,pointer-overflow -DFLEXARM_TEST_LONG_DOUBLE_DESIGN=OFF &&
     cmake --build build/sanitize -j "$jobs" --target flexarm_tests flexarm_design

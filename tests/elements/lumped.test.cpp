@@ -151,7 +151,8 @@ TEST_CASE("pendulum on a torsional spring: (J + m l^2) s^2 + c s + k = 0", "[ele
   // Moment balance about the joint (theta = link angle): (J + m l^2) theta'' + c theta' + k theta = 0.
   // A wrong sign of the mass's shear jump (m s^2 w), of its moment jump (J s^2 psi) or of the
   // link's (-w grows by l psi) would give J - m l^2, -J + ..., or a different lever arm.
-  for (const auto& [k, c] : {std::pair{5.0, 0.3}, std::pair{5.0, 12.0}}) {  // under- and overdamped
+  for (const auto& joint : {std::pair{5.0, 0.3}, std::pair{5.0, 12.0}}) {  // under- and overdamped
+    const double k = joint.first, c = joint.second;  // not a structured binding: C++17 lambdas cannot capture one
     const double l = 0.7, m = 1.3, J = 0.04;
     const Chain pendulum({RotaryJoint{k, c}, RigidLink{l}, PointMass{m, J}}, Boundary::clamped, Boundary::free);
     const double inertia = J + m * l * l;

@@ -540,7 +540,7 @@ void small_determinant(const PlacementMatrix<Scalar>& a, Complex<Scalar>& det, S
 template <class Scalar>
 Scalar count_equal(int count, const Scalar* __restrict re, const Scalar* __restrict im, Scalar x, Scalar y) {
   Scalar equal = 0;  // a count as a Scalar, so that the loop vectorises
-  for (int k = 0; k < count; ++k) equal += (re[k] == x) & (im[k] == y) ? Scalar(1) : Scalar(0);
+  for (int k = 0; k < count; ++k) equal += ((re[k] == x) & (im[k] == y)) ? Scalar(1) : Scalar(0);
   return equal;
 }
 
