@@ -168,7 +168,7 @@ Eigen::Matrix<Complex<Scalar>, Eigen::Dynamic, Eigen::Dynamic> null_space(const 
   // for a conservative one (there A depends on s^2 only). At a real s it gives a real basis of a
   // repeated mode's null space (a complex one would mix real motions with arbitrary phases, and
   // a modal model built on it would not be conjugate-symmetric, so its gains would not be real);
-  // on the axis it is the same subspace as the complex SVD's, at less cost
+  // on the axis it is the same subspace as the complex SVD's, at less cost.
   // Jacobi, not BDCSVD, although BDCSVD is 1.5 to 4.7 times faster here (17 to 43 unknowns):
   // at a repeated mode the basis is the SVD's choice, and the multi-input placement follows the
   // basis; with BDCSVD's the two-motor arm's design with complex targets no longer met its
@@ -356,8 +356,9 @@ ModeReadings<Scalar> readings_of(const BasicPlant<Scalar>& plant, const BlockSys
 ///        once in a certified root set): then exactly one mode exists there (the independent
 ///        modes at a root are at most its multiplicity), and it is found by inverse iteration on
 ///        the block system's band LU, as mode_outputs does, instead of the dense SVD that counts
-///        the modes (O(n) against O(n^3) in the n unknowns: 17 unknowns for the paper's arm at
-///        its first mode, where the SVD costs as much as a thousand characteristic evaluations)
+///        the modes (O(n) against O(n^3) in the n unknowns: at the paper's arm's first mode, 17
+///        unknowns, the SVD costs 400 to 700 characteristic evaluations, this route 25 to 30:
+///        flexarm_bench's readings_case2 lines)
 /// \return see ModeReadings
 template <class Scalar>
 ModeReadings<Scalar> mode_readings(const BasicPlant<Scalar>& plant, const Complex<Scalar>& lambda, bool simple = false) {
