@@ -164,6 +164,27 @@ TEST_CASE("a pinned base's rigid rotation cannot be moved by an elbow torque and
   CHECK(iterations == 0);
 }
 
+TEST_CASE("an elastic mode with a node at the only actuator is refused before any iteration (the simple-root route)", "[design][readings]") {
+  // A clamped-clamped beam in two equal halves, a point force at mid-span: the second mode is
+  // antisymmetric, so its deflection at mid-span is exactly 0 (the independent fact) and the
+  // force does no work on it. Its root is simple and nonzero, so the check reads it by the band
+  // LU (mode_readings' simple route), not the SVD; the refusal must come all the same.
+  const Chain beam({Beam{0.5, 1.0, 1.0}, Beam{0.5, 1.0, 1.0}}, Boundary::clamped, Boundary::clamped);
+  const Plant plant(beam,
+                    {{SensorKind::deflection, 1, 0.0, "mid"}, {SensorKind::deflection_rate, 1, 0.0, "mid rate"},
+                     {SensorKind::slope, 1, 0.0, "mid slope"}, {SensorKind::slope_rate, 1, 0.0, "mid slope rate"}},
+                    {{ActuatorKind::point_force, 1, 0.0, "mid force"}});
+  DesignSpec spec;
+  spec.targets = {{-2.0, 20.0}, {-5.0, 60.0}};
+  spec.model_order = 4;
+  int iterations = 0;
+  const std::function<void(const DesignIteration<double>&)> count = [&](const DesignIteration<double>&) { ++iterations; };
+  CHECK_THROWS_WITH(design(plant, spec, count),
+                    Contains("modelled mode 4") && Contains("cannot be moved by the actuators") &&
+                        Contains("point_force at element 1: the point does not move in this mode"));
+  CHECK(iterations == 0);
+}
+
 TEST_CASE("a modal model takes every root at s = 0 or none", "[modal][rigid]") {
   const Plant plant = fig41(0.0);
   Eigen::VectorXcd one(1);
